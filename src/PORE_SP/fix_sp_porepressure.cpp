@@ -1,0 +1,831 @@
+/* PORE_SP package for LIGGGHTS: fix sp/porepressure (see doc/fix_sp_porepressure.md).
+
+   One pressure update, every N DEM steps, in post_force (positions and ghosts are
+   current there):
+     1. kernel sums: S_i = sum_j V_j W_ij (self included), Omega_i = V_i / S_i,
+        porosity n_i from S_i / S0_i, mobility kappa_i; forward Omega, kappa to ghosts
+     2. volumetric source over the interval: dp_i = -(alpha / S_s) d(eps_v),
+        d(eps_v) = -(ln S_i - ln S_i,prev)
+     3. diffusion dp/dt = div(kappa grad p) / S_s, explicit, sub-cycled under the
+        exact (Gershgorin) limit of the discrete operator; forward p each sub-step
+     4. drained particles reset to their pressure, cavitation clamp
+     5. gradient and fluid force F_i = -Omega_i G_i, stored and added every step
+   Every owned particle is summed over a full list (owned + ghost neighbours), so
+   nothing is reverse-communicated and the fields do not depend on the number of
+   ranks beyond the order of summation. */
+
+#include "fix_sp_porepressure.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "input.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "update.h"
+#include "variable.h"
+
+#include "sp_poro.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+enum { STAGE_OMEGA_KAPPA = 0, STAGE_P = 1 };
+const int NSTATS = 9;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg),
+      kernel_type_(PoreSP::KERNEL_WENDLAND_C2),
+      h_abs_(0.0), h_over_d_(1.0),
+      n0_(-1.0), n_min_(1.0e-4), n_max_(0.95),
+      Kf_(2.2e9), mu_(1.0e-3), k0_(-1.0), alpha_(1.0),
+      Ks_(std::numeric_limits<double>::infinity()), kozeny_(0),
+      p_ref_(0.0), p_cav_(-std::numeric_limits<double>::infinity()),
+      p_init_value_(0.0), symmetric_gradient_(1), nevery_(1), substep_safety_(0.9),
+      h_(0.0), eta2_(0.0), dim_(3), h_fixed_(false),
+      store_(NULL), last_update_(-1), forces_valid_(false), list_lastcall_(-1),
+      list_valid_(false), comm_stage_(STAGE_P), last_nsub_(0), last_dt_limit_(0.0),
+      stats_step_(-1), nan_warned_(0)
+{
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR, "Fix sp/porepressure requires an atom style with per-particle "
+                      "radius and mass (atom_style sphere or granular)");
+
+  int iarg = 3;
+  bool have_h_abs = false, have_h_over_d = false;
+  while (iarg < narg) {
+    const char *kw = arg[iarg];
+    auto need = [&](int n) {
+      if (iarg + n >= narg) {
+        char msg[256];
+        snprintf(msg, sizeof(msg), "Fix sp/porepressure: keyword '%s' needs %d value(s)", kw, n);
+        error->all(FLERR, msg);
+      }
+    };
+    if (strcmp(kw, "kernel") == 0) {
+      need(1);
+      if (strcmp(arg[iarg + 1], "wendland") == 0) kernel_type_ = PoreSP::KERNEL_WENDLAND_C2;
+      else if (strcmp(arg[iarg + 1], "cubic") == 0) kernel_type_ = PoreSP::KERNEL_CUBIC_SPLINE;
+      else {
+        char msg[256];
+        snprintf(msg, sizeof(msg), "Fix sp/porepressure: kernel '%s' unknown (wendland or cubic)",
+                 arg[iarg + 1]);
+        error->all(FLERR, msg);
+      }
+      iarg += 2;
+    } else if (strcmp(kw, "h") == 0) {
+      need(1);
+      h_abs_ = number(kw, arg[iarg + 1]);
+      if (h_abs_ <= 0.0) error->all(FLERR, "Fix sp/porepressure: h must be > 0");
+      have_h_abs = true;
+      iarg += 2;
+    } else if (strcmp(kw, "h_over_d") == 0) {
+      need(1);
+      h_over_d_ = number(kw, arg[iarg + 1]);
+      if (h_over_d_ <= 0.0) error->all(FLERR, "Fix sp/porepressure: h_over_d must be > 0");
+      have_h_over_d = true;
+      iarg += 2;
+    } else if (strcmp(kw, "n0") == 0) {
+      need(1);
+      n0_ = number(kw, arg[iarg + 1]);
+      if (!(n0_ > 0.0 && n0_ < 1.0)) {
+        char msg[256];
+        snprintf(msg, sizeof(msg), "Fix sp/porepressure: n0 = %s must lie in (0,1)", arg[iarg + 1]);
+        error->all(FLERR, msg);
+      }
+      iarg += 2;
+    } else if (strcmp(kw, "porosity_clamp") == 0) {
+      need(2);
+      n_min_ = number(kw, arg[iarg + 1]);
+      n_max_ = number(kw, arg[iarg + 2]);
+      if (!(n_min_ > 0.0 && n_min_ < n_max_ && n_max_ < 1.0))
+        error->all(FLERR, "Fix sp/porepressure: porosity_clamp needs 0 < n_min < n_max < 1");
+      iarg += 3;
+    } else if (strcmp(kw, "Kf") == 0) {
+      need(1);
+      Kf_ = number(kw, arg[iarg + 1]);
+      if (Kf_ <= 0.0) error->all(FLERR, "Fix sp/porepressure: fluid bulk modulus Kf must be > 0");
+      iarg += 2;
+    } else if (strcmp(kw, "viscosity") == 0) {
+      need(1);
+      mu_ = number(kw, arg[iarg + 1]);
+      if (mu_ <= 0.0) error->all(FLERR, "Fix sp/porepressure: viscosity must be > 0");
+      iarg += 2;
+    } else if (strcmp(kw, "permeability") == 0) {
+      need(1);
+      k0_ = number(kw, arg[iarg + 1]);
+      if (k0_ <= 0.0) error->all(FLERR, "Fix sp/porepressure: permeability must be > 0");
+      iarg += 2;
+      if (iarg < narg && strcmp(arg[iarg], "constant") == 0) { kozeny_ = 0; iarg++; }
+      else if (iarg < narg && strcmp(arg[iarg], "kozeny_carman") == 0) { kozeny_ = 1; iarg++; }
+    } else if (strcmp(kw, "biot") == 0) {
+      need(1);
+      alpha_ = number(kw, arg[iarg + 1]);
+      if (!(alpha_ > 0.0 && alpha_ <= 1.0))
+        error->all(FLERR, "Fix sp/porepressure: biot coefficient must lie in (0,1]");
+      iarg += 2;
+    } else if (strcmp(kw, "Ks") == 0) {
+      need(1);
+      if (strcmp(arg[iarg + 1], "inf") == 0) Ks_ = std::numeric_limits<double>::infinity();
+      else Ks_ = number(kw, arg[iarg + 1]);
+      if (Ks_ <= 0.0) error->all(FLERR, "Fix sp/porepressure: grain bulk modulus Ks must be > 0");
+      iarg += 2;
+    } else if (strcmp(kw, "p_ref") == 0) {
+      need(1);
+      p_ref_ = number(kw, arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(kw, "p_init") == 0) {
+      need(1);
+      if (strncmp(arg[iarg + 1], "v_", 2) == 0) p_init_var_ = arg[iarg + 1] + 2;
+      else p_init_value_ = number(kw, arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(kw, "cavitation") == 0) {
+      need(1);
+      if (strcmp(arg[iarg + 1], "none") == 0) p_cav_ = -std::numeric_limits<double>::infinity();
+      else p_cav_ = number(kw, arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(kw, "drained") == 0) {
+      need(2);
+      Drained d;
+      d.group = arg[iarg + 1];
+      d.bit = group_bit(kw, arg[iarg + 1]);
+      d.value = 0.0;
+      if (strncmp(arg[iarg + 2], "v_", 2) == 0) d.var = arg[iarg + 2] + 2;
+      else d.value = number(kw, arg[iarg + 2]);
+      drained_.push_back(d);
+      iarg += 3;
+    } else if (strcmp(kw, "every") == 0) {
+      need(1);
+      nevery_ = positive_int(kw, arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(kw, "gradient") == 0) {
+      need(1);
+      if (strcmp(arg[iarg + 1], "symmetric") == 0) symmetric_gradient_ = 1;
+      else if (strcmp(arg[iarg + 1], "difference") == 0) symmetric_gradient_ = 0;
+      else error->all(FLERR, "Fix sp/porepressure: gradient must be symmetric or difference");
+      iarg += 2;
+    } else {
+      char msg[256];
+      snprintf(msg, sizeof(msg), "Fix sp/porepressure: unknown keyword '%s'", kw);
+      error->all(FLERR, msg);
+    }
+  }
+  if (have_h_abs && have_h_over_d)
+    error->all(FLERR, "Fix sp/porepressure: give either h or h_over_d, not both");
+  if (have_h_abs) h_over_d_ = 0.0;
+  if (n0_ < 0.0) error->all(FLERR, "Fix sp/porepressure: keyword n0 (initial porosity) is required");
+  if (k0_ < 0.0) error->all(FLERR, "Fix sp/porepressure: keyword permeability is required");
+  if (p_cav_ > p_ref_ && std::isfinite(p_cav_))
+    error->all(FLERR, "Fix sp/porepressure: cavitation pressure must not exceed p_ref");
+  if (n0_ < n_min_ || n0_ > n_max_)
+    error->all(FLERR, "Fix sp/porepressure: n0 lies outside porosity_clamp");
+
+  dim_ = domain->dimension;
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  peratom_flag = 1;
+  size_peratom_cols = NCOL;
+  peratom_freq = 1;
+  vector_flag = 1;
+  size_vector = NSTATS;
+  global_freq = 1;
+  extvector = 0;
+  comm_forward = 2;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  atom->add_callback(1);
+  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+  for (int k = 0; k < NSTATS; ++k) stats_[k] = 0.0;
+}
+
+FixSPPorePressure::~FixSPPorePressure()
+{
+  atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
+  memory->destroy(store_);
+}
+
+// One line to screen and log from rank 0, without the file:line tag of Error::message.
+void FixSPPorePressure::log_line(const char *msg)
+{
+  if (comm->me != 0) return;
+  if (screen) fprintf(screen, "%s\n", msg);
+  if (logfile) fprintf(logfile, "%s\n", msg);
+}
+
+int FixSPPorePressure::setmask()
+{
+  return POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+// Parse a number and name the keyword when it is not one (force->numeric would
+// only say "Expected floating point parameter").
+double FixSPPorePressure::number(const char *kw, const char *val)
+{
+  char *end = NULL;
+  errno = 0;
+  double v = strtod(val, &end);
+  if (end == val || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+    char msg[256];
+    snprintf(msg, sizeof(msg), "Fix sp/porepressure: keyword '%s' expects a number, got '%s'", kw, val);
+    error->all(FLERR, msg);
+  }
+  return v;
+}
+
+int FixSPPorePressure::positive_int(const char *kw, const char *val)
+{
+  char *end = NULL;
+  long v = strtol(val, &end, 10);
+  if (end == val || *end != '\0' || v < 1 || v > 1000000000L) {
+    char msg[256];
+    snprintf(msg, sizeof(msg), "Fix sp/porepressure: keyword '%s' expects a positive integer, got '%s'",
+             kw, val);
+    error->all(FLERR, msg);
+  }
+  return static_cast<int>(v);
+}
+
+int FixSPPorePressure::group_bit(const char *kw, const char *name)
+{
+  int ig = group->find(name);
+  if (ig < 0) {
+    char msg[256];
+    snprintf(msg, sizeof(msg), "Fix sp/porepressure: keyword '%s': group '%s' does not exist", kw, name);
+    error->all(FLERR, msg);
+  }
+  return group->bitmask[ig];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPPorePressure::init()
+{
+  if (dim_ != domain->dimension)
+    error->all(FLERR, "Fix sp/porepressure: dimension changed since the fix was defined");
+  for (size_t k = 0; k < drained_.size(); ++k) {
+    drained_[k].bit = group_bit("drained", drained_[k].group.c_str());
+    if (!drained_[k].var.empty()) {
+      int iv = input->variable->find(const_cast<char *>(drained_[k].var.c_str()));
+      if (iv < 0 || !input->variable->equalstyle(iv)) {
+        char msg[256];
+        snprintf(msg, sizeof(msg), "Fix sp/porepressure: drained pressure v_%s is not an equal-style variable",
+                 drained_[k].var.c_str());
+        error->all(FLERR, msg);
+      }
+    }
+  }
+  if (!p_init_var_.empty()) {
+    int iv = input->variable->find(const_cast<char *>(p_init_var_.c_str()));
+    if (iv < 0 || !(input->variable->atomstyle(iv) || input->variable->equalstyle(iv))) {
+      char msg[256];
+      snprintf(msg, sizeof(msg), "Fix sp/porepressure: p_init v_%s is not an atom- or equal-style variable",
+               p_init_var_.c_str());
+      error->all(FLERR, msg);
+    }
+  }
+
+  compute_smoothing_length();
+
+  // The kernel needs ghosts out to 2h, and they must stay valid while atoms move up
+  // to skin/2 between host re-neighbourings: raise the ghost cutoff if it is short.
+  // (Comm::setup, which runs after Fix::init, takes MAX(cutneighmax, cutghostuser).)
+  const double need = kernel_.support() + neighbor->skin;
+  if (comm->cutghostuser < need && neighbor->cutneighmax < need) {
+    comm->cutghostuser = need;
+    if (comm->me == 0) {
+      char msg[256];
+      snprintf(msg, sizeof(msg),
+               "Fix sp/porepressure: ghost cutoff raised to %g (kernel support 2h = %g + skin %g); "
+               "set it yourself with 'communicate single vel yes cutoff %g'",
+               need, kernel_.support(), neighbor->skin, need);
+      log_line(msg);
+    }
+  }
+  list_valid_ = false;
+  stability_report();
+}
+
+// h from the deck (absolute) or h_over_d x mean diameter of the group, fixed at the
+// first init so that later runs and restarts keep the same kernel.
+void FixSPPorePressure::compute_smoothing_length()
+{
+  if (!h_fixed_) {
+    if (h_over_d_ > 0.0) {
+      double loc[2] = {0.0, 0.0}, glob[2];
+      for (int i = 0; i < atom->nlocal; ++i)
+        if (atom->mask[i] & groupbit) { loc[0] += 2.0 * atom->radius[i]; loc[1] += 1.0; }
+      MPI_Allreduce(loc, glob, 2, MPI_DOUBLE, MPI_SUM, world);
+      if (glob[1] == 0.0)
+        error->all(FLERR, "Fix sp/porepressure: h_over_d needs particles in the fix group at the "
+                          "first run (or give h in length units)");
+      h_ = h_over_d_ * glob[0] / glob[1];
+    } else {
+      h_ = h_abs_;
+    }
+    h_fixed_ = true;
+  }
+  kernel_.set(kernel_type_, dim_, h_);
+  eta2_ = 0.01 * h_ * h_;
+}
+
+// Log the two time limits: explicit diffusion (sets the sub-cycling) and undrained
+// stiffening (sets the DEM step), PHYSICS 5.
+void FixSPPorePressure::stability_report()
+{
+  double rmin = 1e300, rhomin = 1e300;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    double r = atom->radius[i];
+    double V = (dim_ == 3) ? 4.0 / 3.0 * M_PI * r * r * r : M_PI * r * r;
+    rmin = std::min(rmin, r);
+    rhomin = std::min(rhomin, atom->rmass[i] / V);
+  }
+  double g[2], l[2] = {rmin, rhomin};
+  MPI_Allreduce(l, g, 2, MPI_DOUBLE, MPI_MIN, world);
+  if (g[0] >= 1e300) return;
+  const double Ss = PoreSP::storage(n0_, Kf_, alpha_, Ks_);
+  const double dt_fluid = PoreSP::fluid_stable_dt(g[0], g[1], alpha_, Ss);
+  const double dt_couple = update->dt * nevery_;
+  // simple-cubic estimate of the diffusion limit for the log; the update uses the
+  // exact limit of the discrete operator on the current pack
+  const double D = (k0_ / mu_) / Ss;
+  if (comm->me == 0) {
+    char msg[512];
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: h = %g, diffusivity D = %g m^2/s, diffusion time h^2/D = %g s, "
+             "coupling interval %d x %g s; undrained stiffening K_f/n = %g Pa allows a DEM step "
+             "of about %g s",
+             h_, D, h_ * h_ / D, nevery_, update->dt, alpha_ * alpha_ / Ss, dt_fluid);
+    log_line(msg);
+  }
+  if (dt_couple > dt_fluid) {
+    char msg[512];
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: DEM step x coupling interval (%g s) exceeds the undrained stability "
+             "limit %g s (fluid stiffness K_f/n); use timestep <= %g or a smaller 'every'",
+             dt_couple, dt_fluid, dt_fluid / nevery_);
+    error->warning(FLERR, msg);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPPorePressure::setup(int vflag)
+{
+  refresh_geometry(true);
+  initialize_new_atoms();
+  if (!forces_valid_) {
+    forward(STAGE_P);
+    compute_forces();
+    forces_valid_ = true;
+  }
+  if (last_update_ < 0) last_update_ = update->ntimestep;
+  apply_forces();
+}
+
+void FixSPPorePressure::post_force(int vflag)
+{
+  if (update->ntimestep % nevery_ == 0 && update->ntimestep > last_update_) update_pressure();
+  apply_forces();
+}
+
+void FixSPPorePressure::update_pressure()
+{
+  const double dtc = (update->ntimestep - last_update_) * update->dt;
+  refresh_geometry(false);
+  initialize_new_atoms();
+
+  double **s = store_;
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  // 2. volumetric source: d(eps_v) = -(ln S - ln S_prev), dilation positive
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double lnS = std::log(s[i][COL_S]);
+    const double deps = -(lnS - s[i][COL_LNS]);
+    s[i][COL_LNS] = lnS;
+    s[i][COL_EPSDOT] = (dtc > 0.0) ? deps / dtc : 0.0;
+    s[i][COL_P] -= alpha_ * deps / ss_[i];
+  }
+  enforce_pressure_bounds();
+  // 3.-4. diffusion, with drained particles and the cavitation clamp each sub-step
+  diffuse(dtc);
+  // 5. force
+  forward(STAGE_P);
+  compute_forces();
+  check_finite();
+  last_update_ = update->ntimestep;
+}
+
+// Rebuild the pair list if the host rebuilt its lists (ghost indices change), then
+// refresh pair geometry, S, Omega, n, kappa, S_s of owned atoms and send Omega,
+// kappa to the ghosts.
+void FixSPPorePressure::refresh_geometry(bool force_rebuild)
+{
+  const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+
+  if (force_rebuild || !list_valid_ || neighbor->lastcall != list_lastcall_) {
+    active_.resize(nall);
+    for (int i = 0; i < nall; ++i) active_[i] = (mask[i] & groupbit) ? 1 : 0;
+    pairs_.build(nlocal, nall, x, active_.data(), kernel_.support() + neighbor->skin);
+    list_lastcall_ = neighbor->lastcall;
+    list_valid_ = true;
+  }
+  pairs_.update_geometry(x, kernel_);
+
+  vol_.resize(nall);
+  for (int i = 0; i < nall; ++i) {
+    const double r = radius[i];
+    vol_[i] = (dim_ == 3) ? 4.0 / 3.0 * M_PI * r * r * r : M_PI * r * r;
+  }
+  ss_.assign(nlocal, 0.0);
+  const double W0 = kernel_.W(0.0);
+  double **s = store_;
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    double S = vol_[i] * W0;  // self term
+    for (int m = pairs_.first[i]; m < pairs_.first[i + 1]; ++m) S += vol_[pairs_.j[m]] * pairs_.w[m];
+    s[i][COL_S] = S;
+    s[i][COL_OMEGA] = vol_[i] / S;
+    if (s[i][COL_S0] > 0.0) {
+      int clamped;
+      const double n = PoreSP::porosity(n0_, S, s[i][COL_S0], n_min_, n_max_, &clamped);
+      s[i][COL_N] = n;
+      s[i][COL_KAPPA] = (kozeny_ ? PoreSP::kozeny_carman(k0_, n0_, n) : k0_) / mu_;
+      ss_[i] = PoreSP::storage(n, Kf_, alpha_, Ks_);
+    }
+  }
+  forward(STAGE_OMEGA_KAPPA);
+}
+
+// Reference state of atoms that have none yet (first run, or inserted later):
+// S0 = S, ln S_prev = ln S, p = p_init.
+void FixSPPorePressure::initialize_new_atoms()
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **s = store_;
+  int any = 0;
+  for (int i = 0; i < nlocal; ++i)
+    if ((mask[i] & groupbit) && s[i][COL_S0] <= 0.0) { any = 1; break; }
+  int anyall = 0;
+  MPI_Allreduce(&any, &anyall, 1, MPI_INT, MPI_MAX, world);
+  if (!anyall) return;
+
+  std::vector<double> pinit;
+  if (!p_init_var_.empty()) {
+    int iv = input->variable->find(const_cast<char *>(p_init_var_.c_str()));
+    if (input->variable->atomstyle(iv)) {
+      pinit.assign(nlocal, 0.0);
+      input->variable->compute_atom(iv, igroup, pinit.data(), 1, 0);
+    } else {
+      pinit.assign(nlocal, input->variable->compute_equal(iv));
+    }
+  }
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit) || s[i][COL_S0] > 0.0) continue;
+    const double S = s[i][COL_S];
+    s[i][COL_S0] = S;
+    s[i][COL_LNS] = std::log(S);
+    s[i][COL_EPSDOT] = 0.0;
+    s[i][COL_P] = pinit.empty() ? p_init_value_ : pinit[i];
+    s[i][COL_N] = n0_;
+    s[i][COL_KAPPA] = k0_ / mu_;
+    ss_[i] = PoreSP::storage(n0_, Kf_, alpha_, Ks_);
+  }
+  enforce_pressure_bounds();
+  forward(STAGE_OMEGA_KAPPA);
+}
+
+double FixSPPorePressure::drained_value(const Drained &d)
+{
+  if (d.var.empty()) return d.value;
+  int iv = input->variable->find(const_cast<char *>(d.var.c_str()));
+  return input->variable->compute_equal(iv);
+}
+
+// Drained particles (Dirichlet) and the cavitation clamp.
+void FixSPPorePressure::enforce_pressure_bounds()
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **s = store_;
+  for (size_t k = 0; k < drained_.size(); ++k) {
+    const double pb = drained_value(drained_[k]);
+    for (int i = 0; i < nlocal; ++i)
+      if ((mask[i] & groupbit) && (mask[i] & drained_[k].bit)) s[i][COL_P] = pb;
+  }
+  if (std::isfinite(p_cav_))
+    for (int i = 0; i < nlocal; ++i)
+      if ((mask[i] & groupbit) && s[i][COL_P] < p_cav_) s[i][COL_P] = p_cav_;
+}
+
+// Explicit diffusion over dt_total. The discrete operator is
+//   dp_i/dt = (1/S_s,i) sum_j Omega_j kappa_ij lap_ij (p_j - p_i),   lap_ij >= 0,
+// and a forward-Euler step keeps p_i a convex combination of old values (no overshoot,
+// hence stable) while dt * diag_i <= 1, diag_i = (1/S_s,i) sum_j Omega_j kappa_ij lap_ij.
+// The step is that exact limit times a safety factor, minimised over all ranks.
+void FixSPPorePressure::diffuse(double dt_total)
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **s = store_;
+  const int np = static_cast<int>(pairs_.size());
+  std::vector<double> coef(np);  // Omega_j kappa_ij lap_ij / S_s,i
+  double diag_max = 0.0;
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    double diag = 0.0;
+    const double ki = s[i][COL_KAPPA];
+    for (int m = pairs_.first[i]; m < pairs_.first[i + 1]; ++m) {
+      const int j = pairs_.j[m];
+      const double c = s[j][COL_OMEGA] * PoreSP::harmonic(ki, s[j][COL_KAPPA]) *
+                       PoreSP::laplacian_weight(pairs_.g[m], pairs_.r2[m], eta2_) / ss_[i];
+      coef[m] = c;
+      diag += c;
+    }
+    diag_max = std::max(diag_max, diag);
+  }
+  double diag_all = 0.0;
+  MPI_Allreduce(&diag_max, &diag_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  last_dt_limit_ = (diag_all > 0.0) ? 1.0 / diag_all : std::numeric_limits<double>::infinity();
+  if (dt_total <= 0.0 || diag_all <= 0.0) { last_nsub_ = 0; return; }
+  int nsub = static_cast<int>(std::ceil(dt_total / (substep_safety_ * last_dt_limit_)));
+  if (nsub < 1) nsub = 1;
+  last_nsub_ = nsub;
+  const double dts = dt_total / nsub;
+
+  lap_.resize(nlocal);
+  for (int sub = 0; sub < nsub; ++sub) {
+    forward(STAGE_P);
+    for (int i = 0; i < nlocal; ++i) {
+      lap_[i] = 0.0;
+      if (!(mask[i] & groupbit)) continue;
+      const double pi = s[i][COL_P];
+      double acc = 0.0;
+      for (int m = pairs_.first[i]; m < pairs_.first[i + 1]; ++m) acc += coef[m] * (s[pairs_.j[m]][COL_P] - pi);
+      lap_[i] = acc;
+    }
+    for (int i = 0; i < nlocal; ++i)
+      if (mask[i] & groupbit) s[i][COL_P] += dts * lap_[i];
+    enforce_pressure_bounds();
+  }
+}
+
+// Fluid force F_i = -Omega_i G_i (PHYSICS 3). Symmetric form relative to p_ref:
+//   G_i = sum_j Omega_j [(p_j - p_ref) + (p_i - p_ref)] grad_i W_ij,
+// which is grad p in the interior and adds the traction (p_i - p_ref) n dA at free
+// surfaces and walls; pairwise antisymmetric, so the fluid adds no net force for a
+// uniform pressure. Difference form: (p_j - p_i) instead (no surface traction).
+void FixSPPorePressure::compute_forces()
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **x = atom->x;
+  double **s = store_;
+  for (int i = 0; i < nlocal; ++i) {
+    s[i][COL_FX] = s[i][COL_FY] = s[i][COL_FZ] = 0.0;
+    if (!(mask[i] & groupbit)) continue;
+    const double pi = s[i][COL_P] - p_ref_;
+    double G[3] = {0.0, 0.0, 0.0};
+    for (int m = pairs_.first[i]; m < pairs_.first[i + 1]; ++m) {
+      const int j = pairs_.j[m];
+      const double pj = s[j][COL_P] - p_ref_;
+      const double a = s[j][COL_OMEGA] * (symmetric_gradient_ ? (pj + pi) : (pj - pi)) * pairs_.g[m];
+      G[0] += a * (x[i][0] - x[j][0]);
+      G[1] += a * (x[i][1] - x[j][1]);
+      G[2] += a * (x[i][2] - x[j][2]);
+    }
+    const double om = s[i][COL_OMEGA];
+    s[i][COL_FX] = -om * G[0];
+    s[i][COL_FY] = -om * G[1];
+    s[i][COL_FZ] = (dim_ == 3) ? -om * G[2] : 0.0;
+  }
+}
+
+void FixSPPorePressure::apply_forces()
+{
+  double **f = atom->f;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (mask[i] & groupbit) {
+      f[i][0] += store_[i][COL_FX];
+      f[i][1] += store_[i][COL_FY];
+      f[i][2] += store_[i][COL_FZ];
+    }
+}
+
+// Never a silent NaN: stop with the likely cause.
+void FixSPPorePressure::check_finite()
+{
+  int bad = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if ((atom->mask[i] & groupbit) &&
+        !(std::isfinite(store_[i][COL_P]) && std::isfinite(store_[i][COL_FX]) &&
+          std::isfinite(store_[i][COL_FY]) && std::isfinite(store_[i][COL_FZ])))
+      bad++;
+  int badall = 0;
+  MPI_Allreduce(&bad, &badall, 1, MPI_INT, MPI_SUM, world);
+  if (badall) {
+    char msg[512];
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: non-finite pore pressure or fluid force on %d particle(s) at step "
+             BIGINT_FORMAT "; the DEM step is probably above the undrained stability limit "
+             "(see the limit reported at the start of the run) or particles overlap badly",
+             badall, update->ntimestep);
+    error->all(FLERR, msg);
+  }
+}
+
+void FixSPPorePressure::forward(int stage)
+{
+  comm_stage_ = stage;
+  comm->forward_comm_fix(this);
+}
+
+int FixSPPorePressure::pack_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
+{
+  int m = 0;
+  if (comm_stage_ == STAGE_OMEGA_KAPPA) {
+    for (int k = 0; k < n; ++k) {
+      buf[m++] = store_[list[k]][COL_OMEGA];
+      buf[m++] = store_[list[k]][COL_KAPPA];
+    }
+  } else {
+    for (int k = 0; k < n; ++k) buf[m++] = store_[list[k]][COL_P];
+  }
+  return m;
+}
+
+void FixSPPorePressure::unpack_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  if (comm_stage_ == STAGE_OMEGA_KAPPA) {
+    for (int i = first; i < first + n; ++i) {
+      store_[i][COL_OMEGA] = buf[m++];
+      store_[i][COL_KAPPA] = buf[m++];
+    }
+  } else {
+    for (int i = first; i < first + n; ++i) store_[i][COL_P] = buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+// Thermo: 1 mean p, 2 min p, 3 max p, 4 particles at the cavitation clamp,
+// 5 particles at the porosity clamp, 6 mean porosity, 7 sub-cycles of the last
+// update, 8 explicit diffusion limit [s], 9 stored fluid volume sum Omega S_s (p - p_ref).
+
+void FixSPPorePressure::compute_stats()
+{
+  if (stats_step_ == update->ntimestep) return;
+  double sum[5] = {0, 0, 0, 0, 0}, mn = 1e300, mx = -1e300;
+  const int *mask = atom->mask;
+  double **s = store_;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double p = s[i][COL_P];
+    sum[0] += p;
+    sum[1] += 1.0;
+    mn = std::min(mn, p);
+    mx = std::max(mx, p);
+    if (std::isfinite(p_cav_) && p <= p_cav_) sum[2] += 1.0;
+    if (s[i][COL_S0] > 0.0) {
+      double nraw = 1.0 - (1.0 - n0_) * s[i][COL_S] / s[i][COL_S0];
+      if (nraw <= n_min_ || nraw >= n_max_) sum[3] += 1.0;
+    }
+    sum[4] += s[i][COL_N];
+  }
+  double gs[5], gmn, gmx;
+  MPI_Allreduce(sum, gs, 5, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&mn, &gmn, 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(&mx, &gmx, 1, MPI_DOUBLE, MPI_MAX, world);
+  // stored fluid volume (conserved by the diffusion operator)
+  double vloc = 0.0, vglob = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (mask[i] & groupbit)
+      vloc += s[i][COL_OMEGA] * PoreSP::storage(s[i][COL_N], Kf_, alpha_, Ks_) * (s[i][COL_P] - p_ref_);
+  MPI_Allreduce(&vloc, &vglob, 1, MPI_DOUBLE, MPI_SUM, world);
+  const double cnt = gs[1] > 0.0 ? gs[1] : 1.0;
+  stats_[0] = gs[0] / cnt;
+  stats_[1] = gs[1] > 0.0 ? gmn : 0.0;
+  stats_[2] = gs[1] > 0.0 ? gmx : 0.0;
+  stats_[3] = gs[2];
+  stats_[4] = gs[3];
+  stats_[5] = gs[4] / cnt;
+  stats_[6] = last_nsub_;
+  stats_[7] = std::isfinite(last_dt_limit_) ? last_dt_limit_ : 0.0;
+  stats_[8] = vglob;
+  stats_step_ = update->ntimestep;
+}
+
+double FixSPPorePressure::compute_vector(int n)
+{
+  compute_stats();
+  return stats_[n];
+}
+
+/* ---------------------------------------------------------------------- */
+// Per-atom storage follows the atoms (exchange) and goes into restart files.
+
+void FixSPPorePressure::grow_arrays(int nmax)
+{
+  memory->grow(store_, nmax, NCOL, "sp/porepressure:store");
+  array_atom = store_;
+}
+
+void FixSPPorePressure::copy_arrays(int i, int j, int delflag)
+{
+  for (int c = 0; c < NCOL; ++c) store_[j][c] = store_[i][c];
+}
+
+void FixSPPorePressure::set_arrays(int i)
+{
+  for (int c = 0; c < NCOL; ++c) store_[i][c] = 0.0;  // S0 = 0: not yet initialised
+}
+
+int FixSPPorePressure::pack_exchange(int i, double *buf)
+{
+  for (int c = 0; c < NCOL; ++c) buf[c] = store_[i][c];
+  return NCOL;
+}
+
+int FixSPPorePressure::unpack_exchange(int nlocal, double *buf)
+{
+  for (int c = 0; c < NCOL; ++c) store_[nlocal][c] = buf[c];
+  return NCOL;
+}
+
+int FixSPPorePressure::pack_restart(int i, double *buf)
+{
+  buf[0] = NCOL + 1;
+  for (int c = 0; c < NCOL; ++c) buf[c + 1] = store_[i][c];
+  return NCOL + 1;
+}
+
+void FixSPPorePressure::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int c = 0; c < NCOL; ++c) store_[nlocal][c] = extra[nlocal][m++];
+}
+
+int FixSPPorePressure::size_restart(int) { return NCOL + 1; }
+int FixSPPorePressure::maxsize_restart() { return NCOL + 1; }
+
+// Global restart: the smoothing length in use, the step of the last update and the
+// parameters whose change would silently invalidate the stored state.
+void FixSPPorePressure::write_restart(FILE *fp)
+{
+  double list[5] = {h_, static_cast<double>(last_update_), n0_, static_cast<double>(nevery_),
+                    static_cast<double>(kernel_type_)};
+  if (comm->me == 0) {
+    int size = 5 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 5, fp);
+  }
+}
+
+void FixSPPorePressure::restart(char *buf)
+{
+  double *list = reinterpret_cast<double *>(buf);
+  h_ = list[0];
+  h_fixed_ = true;
+  last_update_ = static_cast<bigint>(list[1]);
+  if (list[2] != n0_ && comm->me == 0)
+    error->warning(FLERR, "Fix sp/porepressure: n0 differs from the restart file; stored porosities "
+                          "keep their reference, new ones use the deck's n0");
+  if (static_cast<int>(list[4]) != static_cast<int>(kernel_type_))
+    error->all(FLERR, "Fix sp/porepressure: kernel differs from the one in the restart file");
+  forces_valid_ = true;
+}
+
+double FixSPPorePressure::memory_usage()
+{
+  double bytes = static_cast<double>(atom->nmax) * NCOL * sizeof(double);
+  bytes += pairs_.j.capacity() * (sizeof(int) + 3 * sizeof(double));
+  return bytes;
+}

@@ -1,0 +1,133 @@
+/* PORE_SP package for LIGGGHTS: fix sp/porepressure.
+   Kernel-smoothed porosity and pore pressure per particle, with the fluid force
+   fed back to the skeleton. Physics in sp_kernel.h, sp_poro.h (host-independent);
+   this class is the LIGGGHTS adapter: neighbours, communication, restart, output.
+   Documentation: doc/fix_sp_porepressure.md */
+
+#ifdef FIX_CLASS
+
+FixStyle(sp/porepressure,FixSPPorePressure)
+
+#else
+
+#ifndef LMP_FIX_SP_POREPRESSURE_H
+#define LMP_FIX_SP_POREPRESSURE_H
+
+#include <string>
+#include <vector>
+
+#include "fix.h"
+#include "sp_kernel.h"
+#include "sp_pairlist.h"
+
+namespace LAMMPS_NS {
+
+class FixSPPorePressure : public Fix {
+ public:
+  // columns of the per-atom array (dump: f_ID[col+1]); this order is the public
+  // interface other styles read, so new columns go at the end
+  enum Column {
+    COL_P = 0,       // pore pressure [Pa]
+    COL_N,           // physical porosity [-]
+    COL_OMEGA,       // tributary (bulk) volume [m^3]
+    COL_EPSDOT,      // volumetric strain rate, dilation positive [1/s]
+    COL_FX, COL_FY, COL_FZ,  // fluid force on the particle [N]
+    COL_S,           // DEM solid fraction (kernel sum) [-]
+    COL_S0,          // reference solid fraction [-]; 0 = not yet initialised
+    COL_KAPPA,       // mobility k/mu [m^2/(Pa s)]
+    COL_LNS,         // ln S at the last pressure update (internal, restart)
+    NCOL
+  };
+
+  FixSPPorePressure(class LAMMPS *, int, char **);
+  ~FixSPPorePressure();
+  int setmask();
+  void init();
+  void setup(int);
+  void post_force(int);
+  double compute_vector(int);
+
+  void grow_arrays(int);
+  void copy_arrays(int, int, int);
+  void set_arrays(int);
+  int pack_exchange(int, double *);
+  int unpack_exchange(int, double *);
+  int pack_restart(int, double *);
+  void unpack_restart(int, int);
+  int size_restart(int);
+  int maxsize_restart();
+  void write_restart(FILE *);
+  void restart(char *);
+  int pack_comm(int, int *, double *, int, int *);
+  void unpack_comm(int, int, double *);
+  double memory_usage();
+
+  // read access for other styles (e.g. a servo boundary applying sigma3 - p)
+  double **peratom() const { return store_; }
+  double reference_pressure() const { return p_ref_; }
+
+ private:
+  // ---- user parameters (what the deck said) ----
+  PoreSP::KernelType kernel_type_;
+  double h_abs_, h_over_d_;      // one of them > 0
+  double n0_, n_min_, n_max_;
+  double Kf_, mu_, k0_, alpha_, Ks_;
+  int kozeny_;                   // permeability model: 0 constant, 1 Kozeny-Carman
+  double p_ref_, p_cav_;
+  double p_init_value_;
+  std::string p_init_var_;       // atom- or equal-style variable name (empty: value)
+  int symmetric_gradient_;
+  int nevery_;
+  double substep_safety_;
+  struct Drained { std::string group; int bit; double value; std::string var; };
+  std::vector<Drained> drained_;
+
+  // ---- derived ----
+  PoreSP::Kernel kernel_;
+  double h_;                     // smoothing length in use [m]
+  double eta2_;
+  int dim_;
+  bool h_fixed_;
+
+  // ---- state ----
+  double **store_;               // per-atom columns, see Column
+  bigint last_update_;
+  bool forces_valid_;
+  bigint list_lastcall_;
+  bool list_valid_;
+  PoreSP::PairList pairs_;
+  std::vector<int> active_;
+  std::vector<double> vol_;      // solid volume of owned + ghost
+  std::vector<double> ss_;       // storage coefficient of owned
+  std::vector<double> lap_;      // Laplacian sums of owned (scratch)
+  int comm_stage_;               // what pack_comm sends
+  int last_nsub_;
+  double last_dt_limit_;
+  bigint stats_step_;
+  double stats_[9];
+  int nan_warned_;
+
+  // ---- helpers ----
+  double number(const char *kw, const char *val);
+  int positive_int(const char *kw, const char *val);
+  int group_bit(const char *kw, const char *name);
+  void compute_smoothing_length();
+  void refresh_geometry(bool force_rebuild);
+  void initialize_new_atoms();
+  void diffuse(double dt_total);
+  void compute_forces();
+  void apply_forces();
+  void enforce_pressure_bounds();
+  void forward(int stage);
+  void check_finite();
+  void update_pressure();
+  void compute_stats();
+  double drained_value(const Drained &d);
+  void stability_report();
+  void log_line(const char *msg);
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

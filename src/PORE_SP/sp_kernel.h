@@ -1,0 +1,80 @@
+// sp_kernel.h - smoothing kernels of the smoothed-particle (SP) interpolation.
+//
+// Host-independent: needs only <cmath>. Every kernel has compact support R_s = 2h
+// and is normalised, int W dV = 1, in its dimension (2 or 3).
+//   W(r)       kernel value
+//   dWdr(r)    radial derivative W'(r); grad_i W_ij = W'(|r_ij|) r_ij / |r_ij|
+// The Wendland C2 kernel is the default: positive Fourier transform, so no pairing
+// instability, and a smooth derivative at r = 0. The cubic B-spline (M4) is the
+// classic SPH kernel, offered for comparison with the literature.
+#ifndef PORESP_SP_KERNEL_H
+#define PORESP_SP_KERNEL_H
+
+#include <cmath>
+
+namespace PoreSP {
+
+enum KernelType { KERNEL_WENDLAND_C2 = 0, KERNEL_CUBIC_SPLINE = 1 };
+
+struct Kernel {
+  KernelType type;
+  int dim;        // 2 or 3
+  double h;       // smoothing length
+  double sigma;   // normalisation constant (includes 1/h^dim)
+  double inv_h;
+
+  Kernel() : type(KERNEL_WENDLAND_C2), dim(3), h(1.0), sigma(0.0), inv_h(1.0) {}
+  Kernel(KernelType t, int d, double hh) { set(t, d, hh); }
+
+  void set(KernelType t, int d, double hh)
+  {
+    type = t;
+    dim = d;
+    h = hh;
+    inv_h = 1.0 / hh;
+    const double hd = (d == 3) ? hh * hh * hh : hh * hh;
+    if (t == KERNEL_WENDLAND_C2) {
+      // Wendland (1995) C2: W = sigma (1 - q/2)^4 (2q + 1), q = r/h in [0,2].
+      // sigma = 21/(16 pi h^3) in 3D, 7/(4 pi h^2) in 2D (Dehnen & Aly 2012, table 1
+      // rescaled from support H = 2h).
+      sigma = (d == 3) ? 21.0 / (16.0 * M_PI * hd) : 7.0 / (4.0 * M_PI * hd);
+    } else {
+      // Cubic B-spline (Monaghan & Lattanzio 1985): sigma = 1/(pi h^3), 10/(7 pi h^2).
+      sigma = (d == 3) ? 1.0 / (M_PI * hd) : 10.0 / (7.0 * M_PI * hd);
+    }
+  }
+
+  double support() const { return 2.0 * h; }
+
+  double W(double r) const
+  {
+    const double q = r * inv_h;
+    if (q >= 2.0) return 0.0;
+    if (type == KERNEL_WENDLAND_C2) {
+      const double a = 1.0 - 0.5 * q;
+      const double a2 = a * a;
+      return sigma * a2 * a2 * (2.0 * q + 1.0);
+    }
+    if (q < 1.0) return sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const double b = 2.0 - q;
+    return sigma * 0.25 * b * b * b;
+  }
+
+  double dWdr(double r) const
+  {
+    const double q = r * inv_h;
+    if (q >= 2.0) return 0.0;
+    if (type == KERNEL_WENDLAND_C2) {
+      // d/dq [(1-q/2)^4 (2q+1)] = -5 q (1-q/2)^3
+      const double a = 1.0 - 0.5 * q;
+      return -5.0 * sigma * q * a * a * a * inv_h;
+    }
+    if (q < 1.0) return sigma * (-3.0 * q + 2.25 * q * q) * inv_h;
+    const double b = 2.0 - q;
+    return -0.75 * sigma * b * b * inv_h;
+  }
+};
+
+}  // namespace PoreSP
+
+#endif

@@ -1,0 +1,129 @@
+// sp_pairlist.h - neighbour pairs at the kernel radius, host-independent.
+//
+// Why its own list: the kernel support (2h, a few diameters) is much longer than the
+// granular contact list (sum of radii + skin), and neither Debian's LIGGGHTS nor its
+// LAMMPS lets a fix request a list at its own cutoff. So the fix bins owned + ghost
+// particles itself. The list is *full* (each owned i sees every j, owned or ghost):
+// every owned particle's sums are then complete on its own rank without reverse
+// communication, which makes the fields independent of the decomposition (up to the
+// order of summation) and of the newton setting.
+//
+// The list is built at cutoff + skin and reused until the host rebuilds its own
+// lists (ghost indices change then); pair geometry (W, W'/r, r^2) is refreshed from
+// current positions at every use, so pairs in the skin shell simply have W = 0.
+#ifndef PORESP_SP_PAIRLIST_H
+#define PORESP_SP_PAIRLIST_H
+
+#include <cmath>
+#include <vector>
+#include <algorithm>
+
+#include "sp_kernel.h"
+
+namespace PoreSP {
+
+struct PairList {
+  int nlocal = 0;
+  std::vector<int> first;   // pairs of owned i: [first[i], first[i+1])
+  std::vector<int> j;       // neighbour index (owned or ghost)
+  std::vector<double> w;    // W(r_ij)
+  std::vector<double> g;    // W'(r_ij)/r_ij, so grad_i W_ij = g * (x_i - x_j)
+  std::vector<double> r2;   // |r_ij|^2
+
+  size_t size() const { return j.size(); }
+
+  // Bin the n_all points in cells of edge >= cut and keep, for each of the first
+  // n_local points, every other point with active[j] != 0 closer than cut.
+  // x is an array of row pointers (LIGGGHTS' double **x) or anything indexable so.
+  template <class X>
+  void build(int n_local, int n_all, const X &x, const int *active, double cut)
+  {
+    nlocal = n_local;
+    first.assign(n_local + 1, 0);
+    j.clear();
+    if (n_all == 0) return;
+    double lo[3], hi[3];
+    for (int d = 0; d < 3; ++d) { lo[d] = x[0][d]; hi[d] = x[0][d]; }
+    for (int i = 1; i < n_all; ++i)
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::min(lo[d], x[i][d]);
+        hi[d] = std::max(hi[d], x[i][d]);
+      }
+    int nb[3];
+    for (int d = 0; d < 3; ++d) {
+      // cap the cell count so that a very sparse set (free fragments far apart)
+      // cannot ask for an absurd number of empty cells
+      double span = hi[d] - lo[d];
+      long n = static_cast<long>(span / cut) + 1;
+      nb[d] = static_cast<int>(std::min<long>(n, 1024));
+    }
+    double inv[3];
+    for (int d = 0; d < 3; ++d) {
+      double edge = (hi[d] - lo[d]) / nb[d];
+      if (edge < cut) edge = cut;  // cells at least cut wide: 27 cells suffice
+      inv[d] = 1.0 / edge;
+    }
+    const long ncell = static_cast<long>(nb[0]) * nb[1] * nb[2];
+    std::vector<int> head(ncell, -1), next(n_all, -1), cell(n_all);
+    for (int i = n_all - 1; i >= 0; --i) {
+      if (!active[i]) { cell[i] = -1; continue; }
+      int c[3];
+      for (int d = 0; d < 3; ++d) {
+        c[d] = static_cast<int>((x[i][d] - lo[d]) * inv[d]);
+        if (c[d] >= nb[d]) c[d] = nb[d] - 1;
+        if (c[d] < 0) c[d] = 0;
+      }
+      long id = (static_cast<long>(c[2]) * nb[1] + c[1]) * nb[0] + c[0];
+      cell[i] = static_cast<int>(id);
+      next[i] = head[id];
+      head[id] = i;
+    }
+    const double cut2 = cut * cut;
+    for (int i = 0; i < n_local; ++i) {
+      first[i] = static_cast<int>(j.size());
+      if (!active[i]) continue;
+      long id = cell[i];
+      int cx = id % nb[0], cy = (id / nb[0]) % nb[1], cz = id / (static_cast<long>(nb[0]) * nb[1]);
+      for (int dz = -1; dz <= 1; ++dz) {
+        int z = cz + dz;
+        if (z < 0 || z >= nb[2]) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          int y = cy + dy;
+          if (y < 0 || y >= nb[1]) continue;
+          for (int dx = -1; dx <= 1; ++dx) {
+            int xx = cx + dx;
+            if (xx < 0 || xx >= nb[0]) continue;
+            for (int k = head[(static_cast<long>(z) * nb[1] + y) * nb[0] + xx]; k >= 0; k = next[k]) {
+              if (k == i) continue;
+              double ddx = x[i][0] - x[k][0], ddy = x[i][1] - x[k][1], ddz = x[i][2] - x[k][2];
+              if (ddx * ddx + ddy * ddy + ddz * ddz < cut2) j.push_back(k);
+            }
+          }
+        }
+      }
+    }
+    first[n_local] = static_cast<int>(j.size());
+    w.resize(j.size());
+    g.resize(j.size());
+    r2.resize(j.size());
+  }
+
+  // Refresh kernel values for the current positions (pairs beyond the support get 0).
+  template <class X> void update_geometry(const X &x, const Kernel &kern)
+  {
+    for (int i = 0; i < nlocal; ++i)
+      for (int m = first[i]; m < first[i + 1]; ++m) {
+        const int k = j[m];
+        double dx = x[i][0] - x[k][0], dy = x[i][1] - x[k][1], dz = x[i][2] - x[k][2];
+        double rr2 = dx * dx + dy * dy + dz * dz;
+        double r = std::sqrt(rr2);
+        r2[m] = rr2;
+        w[m] = kern.W(r);
+        g[m] = (r > 0.0) ? kern.dWdr(r) / r : 0.0;
+      }
+  }
+};
+
+}  // namespace PoreSP
+
+#endif

@@ -1,0 +1,73 @@
+// liggghts-poresp: Debian's LIGGGHTS 3.8 with the PORE_SP styles registered.
+//
+// LIGGGHTS has no plugin command, so this driver does what its own main() does
+// (MPI_Init, LAMMPS instance, run the input) and, in between, inserts the PORE_SP
+// style creators into the host's style maps. The command line is the host's
+// (-in, -var, -echo, -log, -screen, ...), so an unmodified deck runs as on `liggghts`.
+
+#include <mpi.h>
+#include <map>
+#include <string>
+
+#include "force.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+
+#include "style_fix_poresp.h"
+#include "style_pair_poresp.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// Modify::fix_map is private in LIGGGHTS 3.8. Standard C++ allows naming a private
+// member in an explicit template instantiation; the friend function defined there
+// hands out the member pointer. No layout assumptions, no #define private public.
+typedef Fix *(*FixCreatorFn)(LAMMPS *, int, char **);
+typedef std::map<std::string, FixCreatorFn> *Modify::*FixMapPtr;
+
+struct FixMapTag {
+  friend FixMapPtr fix_map_ptr(FixMapTag);
+};
+template <FixMapPtr P> struct FixMapRobber {
+  friend FixMapPtr fix_map_ptr(FixMapTag) { return P; }
+};
+template struct FixMapRobber<&Modify::fix_map>;
+
+template <typename T> Fix *make_fix(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
+template <typename T> Pair *make_pair(LAMMPS *lmp) { return new T(lmp); }
+
+void register_poresp_styles(LAMMPS *lmp)
+{
+  std::map<std::string, FixCreatorFn> &fix_map = *(lmp->modify->*fix_map_ptr(FixMapTag()));
+  std::map<std::string, Force::PairCreator> &pair_map = *lmp->force->pair_map;
+  (void)fix_map;
+  (void)pair_map;
+#define FIX_CLASS
+#define FixStyle(key, Class) fix_map[#key] = &make_fix<Class>;
+#include "style_fix_poresp.h"
+#undef FixStyle
+#undef FIX_CLASS
+#define PAIR_CLASS
+#define PairStyle(key, Class) pair_map[#key] = &make_pair<Class>;
+#include "style_pair_poresp.h"
+#undef PairStyle
+#undef PAIR_CLASS
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  LAMMPS *lmp = new LAMMPS(argc, argv, MPI_COMM_WORLD);
+  register_poresp_styles(lmp);
+  lmp->input->file();
+  delete lmp;
+  MPI_Finalize();
+  return 0;
+}
