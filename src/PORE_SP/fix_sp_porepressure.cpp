@@ -36,6 +36,7 @@
 #include "update.h"
 #include "variable.h"
 
+#include "sp_operators.h"
 #include "sp_poro.h"
 
 using namespace LAMMPS_NS;
@@ -344,7 +345,7 @@ void FixSPPorePressure::compute_smoothing_length()
     h_fixed_ = true;
   }
   kernel_.set(kernel_type_, dim_, h_);
-  eta2_ = 0.01 * h_ * h_;
+  eta2_ = PoreSP::eta2_factor() * h_ * h_;
 }
 
 // Log the two time limits: explicit diffusion (sets the sub-cycling) and undrained
@@ -465,8 +466,7 @@ void FixSPPorePressure::refresh_geometry(bool force_rebuild)
   double **s = store_;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    double S = vol_[i] * W0;  // self term
-    for (int m = pairs_.first[i]; m < pairs_.first[i + 1]; ++m) S += vol_[pairs_.j[m]] * pairs_.w[m];
+    const double S = PoreSP::solid_fraction(pairs_, i, vol_.data(), W0);
     s[i][COL_S] = S;
     s[i][COL_OMEGA] = vol_[i] / S;
     if (s[i][COL_S0] > 0.0) {
@@ -554,18 +554,11 @@ void FixSPPorePressure::diffuse(double dt_total)
   double **s = store_;
   const int np = static_cast<int>(pairs_.size());
   std::vector<double> coef(np);  // Omega_j kappa_ij lap_ij / S_s,i
+  const PoreSP::Field omega = column(COL_OMEGA), kappa = column(COL_KAPPA), pf = column(COL_P);
   double diag_max = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    double diag = 0.0;
-    const double ki = s[i][COL_KAPPA];
-    for (int m = pairs_.first[i]; m < pairs_.first[i + 1]; ++m) {
-      const int j = pairs_.j[m];
-      const double c = s[j][COL_OMEGA] * PoreSP::harmonic(ki, s[j][COL_KAPPA]) *
-                       PoreSP::laplacian_weight(pairs_.g[m], pairs_.r2[m], eta2_) / ss_[i];
-      coef[m] = c;
-      diag += c;
-    }
+    const double diag = PoreSP::diffusion_row(pairs_, i, omega, kappa, ss_[i], eta2_, coef.data());
     diag_max = std::max(diag_max, diag);
   }
   double diag_all = 0.0;
@@ -583,9 +576,7 @@ void FixSPPorePressure::diffuse(double dt_total)
     for (int i = 0; i < nlocal; ++i) {
       lap_[i] = 0.0;
       if (!(mask[i] & groupbit)) continue;
-      const double pi = s[i][COL_P];
-      double acc = 0.0;
-      for (int m = pairs_.first[i]; m < pairs_.first[i + 1]; ++m) acc += coef[m] * (s[pairs_.j[m]][COL_P] - pi);
+      const double acc = PoreSP::apply_row(pairs_, i, coef.data(), pf);
       lap_[i] = acc;
     }
     for (int i = 0; i < nlocal; ++i)
@@ -605,24 +596,23 @@ void FixSPPorePressure::compute_forces()
   const int *mask = atom->mask;
   double **x = atom->x;
   double **s = store_;
+  const PoreSP::Field omega = column(COL_OMEGA), pf = column(COL_P);
   for (int i = 0; i < nlocal; ++i) {
     s[i][COL_FX] = s[i][COL_FY] = s[i][COL_FZ] = 0.0;
     if (!(mask[i] & groupbit)) continue;
-    const double pi = s[i][COL_P] - p_ref_;
-    double G[3] = {0.0, 0.0, 0.0};
-    for (int m = pairs_.first[i]; m < pairs_.first[i + 1]; ++m) {
-      const int j = pairs_.j[m];
-      const double pj = s[j][COL_P] - p_ref_;
-      const double a = s[j][COL_OMEGA] * (symmetric_gradient_ ? (pj + pi) : (pj - pi)) * pairs_.g[m];
-      G[0] += a * (x[i][0] - x[j][0]);
-      G[1] += a * (x[i][1] - x[j][1]);
-      G[2] += a * (x[i][2] - x[j][2]);
-    }
+    double G[3];
+    PoreSP::gradient(pairs_, i, x, omega, pf, p_ref_, symmetric_gradient_ != 0, G);
     const double om = s[i][COL_OMEGA];
     s[i][COL_FX] = -om * G[0];
     s[i][COL_FY] = -om * G[1];
     s[i][COL_FZ] = (dim_ == 3) ? -om * G[2] : 0.0;
   }
+}
+
+// Strided view of one column; memory->grow allocates the rows contiguously.
+PoreSP::Field FixSPPorePressure::column(int c) const
+{
+  return PoreSP::Field(store_ ? &store_[0][c] : NULL, NCOL);
 }
 
 void FixSPPorePressure::apply_forces()

@@ -18,6 +18,7 @@ FixStyle(sp/porepressure,FixSPPorePressure)
 
 #include "fix.h"
 #include "sp_kernel.h"
+#include "sp_operators.h"
 #include "sp_pairlist.h"
 
 namespace LAMMPS_NS {
@@ -125,6 +126,7 @@ class FixSPPorePressure : public Fix {
   double drained_value(const Drained &d);
   void stability_report();
   void log_line(const char *msg);
+  PoreSP::Field column(int c) const;
 };
 
 }  // namespace LAMMPS_NS

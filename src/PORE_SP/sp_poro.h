@@ -54,6 +54,10 @@ inline double harmonic(double a, double b)
 //   lap_ij = -2 (r_ij . grad_i W_ij) / (r^2 + eta^2) = -2 g r^2 / (r^2 + eta^2) >= 0.
 // The weight is symmetric in i, j, so the fluid volume sum_i Omega_i S_s dp_i is
 // exchanged pairwise and conserved exactly.
+// eta^2 = eta2_factor() h^2 only keeps the weight finite for coincident particles;
+// small, because it biases the Laplacian low by about eta^2 / r^2.
+inline double eta2_factor() { return 1.0e-4; }
+
 inline double laplacian_weight(double g, double r2, double eta2)
 {
   return -2.0 * g * r2 / (r2 + eta2);

@@ -1,0 +1,226 @@
+// Operator tests on a lattice (sp_pairlist.h, sp_operators.h): the same functions the
+// fix calls. Exact answers: S = pi/6 (simple cubic, touching spheres), grad(3x) = 3,
+// lap(x^2) = 2, lap(linear) = 0 in the interior; fluid volume conserved everywhere;
+// uniform excess pressure gives no interior force, no net force, outward surface load.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "sp_operators.h"
+#include "sp_poro.h"
+
+using namespace PoreSP;
+
+namespace {
+
+struct Lattice {
+  int nside, dim;
+  double a;
+  std::vector<std::vector<double>> x;
+  std::vector<double> vol;
+  std::vector<int> active;
+  Lattice(int n, double spacing, int d) : nside(n), dim(d), a(spacing)
+  {
+    const int nz = (d == 3) ? n : 1;
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          x.push_back({i * a, j * a, k * a});
+          const double r = 0.5 * a;
+          vol.push_back(d == 3 ? 4.0 / 3.0 * M_PI * r * r * r : M_PI * r * r);
+        }
+    active.assign(x.size(), 1);
+  }
+  int size() const { return static_cast<int>(x.size()); }
+  // at least `layers` spacings away from every face
+  bool interior(int i, int layers) const
+  {
+    for (int d = 0; d < dim; ++d) {
+      const int c = static_cast<int>(std::lround(x[i][d] / a));
+      if (c < layers || c > nside - 1 - layers) return false;
+    }
+    return true;
+  }
+};
+
+struct PackSetup {
+  Lattice lat;
+  Kernel k;
+  PairList L;
+  std::vector<double> S, omega;
+  PackSetup(int n, double h_over_a, int dim, KernelType t = KERNEL_WENDLAND_C2)
+      : lat(n, 1.0e-3, dim), k(t, dim, h_over_a * 1.0e-3)
+  {
+    L.build(lat.size(), lat.size(), lat.x, lat.active.data(), k.support());
+    L.update_geometry(lat.x, k);
+    S.resize(lat.size());
+    omega.resize(lat.size());
+    for (int i = 0; i < lat.size(); ++i) {
+      S[i] = solid_fraction(L, i, lat.vol.data(), k.W(0.0));
+      omega[i] = lat.vol[i] / S[i];
+    }
+  }
+  int layers() const { return static_cast<int>(std::ceil(k.support() / lat.a)) + 1; }
+  // div(grad p) with kappa = 1, S_s = 1
+  double laplacian(int i, const std::vector<double> &p) const
+  {
+    std::vector<double> one(lat.size(), 1.0), coef(L.size());
+    diffusion_row(L, i, Field(omega.data()), Field(one.data()), 1.0, eta2_factor() * k.h * k.h, coef.data());
+    return apply_row(L, i, coef.data(), Field(p.data()));
+  }
+};
+
+TEST(Lattice3D, SolidFractionInterior)
+{
+  PackSetup s(14, 1.5, 3);
+  int n = 0;
+  for (int i = 0; i < s.lat.size(); ++i)
+    if (s.lat.interior(i, s.layers())) {
+      EXPECT_NEAR(s.S[i], M_PI / 6.0, 0.01 * M_PI / 6.0);
+      ++n;
+    }
+  EXPECT_GT(n, 0);
+}
+
+TEST(Lattice3D, GradientOfLinearField)
+{
+  for (bool sym : {false, true}) {
+    PackSetup s(14, 1.5, 3);
+    std::vector<double> p(s.lat.size());
+    for (int i = 0; i < s.lat.size(); ++i) p[i] = 3.0 * s.lat.x[i][0] - 2.0 * s.lat.x[i][1] + 1.0;
+    for (int i = 0; i < s.lat.size(); ++i) {
+      if (!s.lat.interior(i, s.layers())) continue;
+      double G[3];
+      gradient(s.L, i, s.lat.x, Field(s.omega.data()), Field(p.data()), 0.0, sym, G);
+      EXPECT_NEAR(G[0], 3.0, 0.03) << "symmetric " << sym;
+      EXPECT_NEAR(G[1], -2.0, 0.02) << "symmetric " << sym;
+      EXPECT_NEAR(G[2], 0.0, 0.01) << "symmetric " << sym;
+    }
+  }
+}
+
+TEST(Lattice3D, LaplacianOfQuadraticAndLinear)
+{
+  for (double hoa : {1.5, 2.0}) {
+    PackSetup s(16, hoa, 3);
+    const double a = s.lat.a;
+    std::vector<double> q(s.lat.size()), lin(s.lat.size());
+    for (int i = 0; i < s.lat.size(); ++i) {
+      const double xx = s.lat.x[i][0] / a, yy = s.lat.x[i][1] / a;
+      q[i] = xx * xx + 0.5 * yy * yy;  // lap = (2 + 1) / a^2
+      lin[i] = 4.0 * xx - yy;
+    }
+    int n = 0;
+    for (int i = 0; i < s.lat.size(); ++i) {
+      if (!s.lat.interior(i, s.layers())) continue;
+      EXPECT_NEAR(s.laplacian(i, q) * a * a, 3.0, 0.03) << "h/a = " << hoa;
+      // not exactly 0: the neighbours' Omega_j feel the surface one support further out
+      EXPECT_NEAR(s.laplacian(i, lin) * a * a, 0.0, 1e-3) << "h/a = " << hoa;
+      ++n;
+    }
+    EXPECT_GT(n, 0);
+  }
+}
+
+TEST(Lattice3D, DiffusionConservesFluidVolume)
+{
+  PackSetup s(10, 1.5, 3);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> p(s.lat.size()), kap(s.lat.size()), ss(s.lat.size());
+  for (int i = 0; i < s.lat.size(); ++i) {
+    p[i] = u(rng);
+    kap[i] = 1.0 + 0.9 * u(rng);  // heterogeneous mobility
+    ss[i] = 1.0 + 0.5 * u(rng);
+  }
+  double flux = 0.0, scale = 0.0;
+  std::vector<double> coef(s.L.size());
+  for (int i = 0; i < s.lat.size(); ++i) {
+    diffusion_row(s.L, i, Field(s.omega.data()), Field(kap.data()), ss[i], 0.01 * s.k.h * s.k.h, coef.data());
+    const double dpdt = apply_row(s.L, i, coef.data(), Field(p.data()));
+    flux += s.omega[i] * ss[i] * dpdt;
+    scale += std::fabs(s.omega[i] * ss[i] * dpdt);
+  }
+  EXPECT_LT(std::fabs(flux), 1e-12 * scale);
+}
+
+TEST(Lattice3D, UniformExcessPressureLoadsOnlyTheSurface)
+{
+  PackSetup s(12, 1.5, 3);
+  const double dp = 1.0e5;
+  std::vector<double> p(s.lat.size(), dp);
+  double net[3] = {0, 0, 0}, fmax = 0.0, virial = 0.0;
+  const double c = 0.5 * (s.lat.nside - 1) * s.lat.a;
+  for (int i = 0; i < s.lat.size(); ++i) {
+    double G[3];
+    gradient(s.L, i, s.lat.x, Field(s.omega.data()), Field(p.data()), 0.0, true, G);
+    double F[3];
+    for (int d = 0; d < 3; ++d) {
+      F[d] = -s.omega[i] * G[d];
+      net[d] += F[d];
+      fmax = std::max(fmax, std::fabs(F[d]));
+      virial += F[d] * (s.lat.x[i][d] - c);
+    }
+    if (s.lat.interior(i, s.layers())) {
+      for (int d = 0; d < 3; ++d) EXPECT_NEAR(F[d], 0.0, 1e-10 * dp * s.lat.a * s.lat.a);
+    }
+  }
+  for (int d = 0; d < 3; ++d) EXPECT_NEAR(net[d], 0.0, 1e-10 * fmax);
+  // outward: the virial sum F.(x - c) is positive, of the size 3 dp V
+  const double V = std::pow(s.lat.nside * s.lat.a, 3);
+  EXPECT_GT(virial, 0.0);
+  EXPECT_NEAR(virial / (3.0 * dp * V), 1.0, 0.1);
+  // p = p_ref: exactly no force
+  std::vector<double> pr(s.lat.size(), 2.5e5);
+  for (int i = 0; i < s.lat.size(); ++i) {
+    double G[3];
+    gradient(s.L, i, s.lat.x, Field(s.omega.data()), Field(pr.data()), 2.5e5, true, G);
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(G[d], 0.0);
+  }
+}
+
+TEST(Lattice2D, SolidFractionGradientLaplacian)
+{
+  PackSetup s(30, 1.5, 2);
+  const double a = s.lat.a;
+  std::vector<double> q(s.lat.size()), lin(s.lat.size());
+  for (int i = 0; i < s.lat.size(); ++i) {
+    const double xx = s.lat.x[i][0] / a, yy = s.lat.x[i][1] / a;
+    q[i] = xx * xx + yy * yy;  // lap = 4 / a^2
+    lin[i] = 3.0 * s.lat.x[i][0];
+  }
+  int n = 0;
+  for (int i = 0; i < s.lat.size(); ++i) {
+    if (!s.lat.interior(i, s.layers())) continue;
+    EXPECT_NEAR(s.S[i], M_PI / 4.0, 0.01 * M_PI / 4.0);
+    EXPECT_NEAR(s.laplacian(i, q) * a * a, 4.0, 0.04);
+    double G[3];
+    gradient(s.L, i, s.lat.x, Field(s.omega.data()), Field(lin.data()), 0.0, false, G);
+    EXPECT_NEAR(G[0], 3.0, 0.03);
+    EXPECT_NEAR(G[1], 0.0, 0.01);
+    ++n;
+  }
+  EXPECT_GT(n, 0);
+}
+
+TEST(Physics, PorosityAndPermeability)
+{
+  int cl;
+  // 1 - n = (1 - n0) S/S0: compaction by 1% of S lowers porosity
+  EXPECT_NEAR(porosity(0.1, 1.01, 1.0, 1e-4, 0.95, &cl), 1.0 - 0.9 * 1.01, 1e-15);
+  EXPECT_EQ(cl, 0);
+  EXPECT_EQ(porosity(0.1, 0.01, 1.0, 1e-4, 0.95, &cl), 0.95);
+  EXPECT_EQ(cl, 1);
+  EXPECT_DOUBLE_EQ(kozeny_carman(1e-15, 0.1, 0.1), 1e-15);
+  EXPECT_NEAR(kozeny_carman(1e-15, 0.1, 0.2), 1e-15 * 8.0 * std::pow(0.9 / 0.8, 2), 1e-28);
+  EXPECT_DOUBLE_EQ(storage(0.1, 2.2e9, 1.0, INFINITY), 0.1 / 2.2e9);
+  EXPECT_DOUBLE_EQ(harmonic(1.0, 0.0), 0.0);
+  EXPECT_NEAR(terzaghi_degree(0.0, 20000), 0.0, 1e-4);
+  EXPECT_NEAR(terzaghi_degree(1.0), 1.0 - 8.0 / (M_PI * M_PI) * std::exp(-M_PI * M_PI / 4.0), 1e-6);
+  EXPECT_NEAR(terzaghi_pressure(1.0, 1.0, 1.0, 1e-3), 1.0, 1e-6);
+  EXPECT_NEAR(terzaghi_pressure(1.0, 0.0, 1.0, 0.1), 0.0, 1e-12);
+}
+
+}  // namespace
