@@ -1,0 +1,285 @@
+/* PORE_SP: host-independent kernels of pair_style bond/gran.
+   Only <cmath>: the LIGGGHTS adapter (pair_bond_gran.cpp) and the unit tests call
+   the same expressions; a LAMMPS port would be another adapter around them.
+
+   Frame convention, used by every function here: the pair is ordered by atom tag,
+   a = lower tag, b = higher tag; n is the unit vector from a to b; all vector
+   state (shear spring, bond shear force, bending moment) is stored as the quantity
+   acting ON b. Both ranks holding a bond that straddles a subdomain boundary then
+   do the same arithmetic and keep identical state (STYLE.md item 5).
+
+   References: Potyondy & Cundall (2004), "A bonded-particle model for rock",
+   IJRMMS 41:1329 (PC04); Tsuji et al. (1992) / LIGGGHTS hertz damping (DEM). */
+
+#ifndef PORESP_BOND_GRAN_KERNEL_H
+#define PORESP_BOND_GRAN_KERNEL_H
+
+#include <cmath>
+
+namespace BondGran {
+
+// ---------------------------------------------------------------- small vector algebra
+inline double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline void cross3(const double *a, const double *b, double *c)
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+inline double norm3(const double *a) { return std::sqrt(dot3(a, a)); }
+
+// Keep a stored tangential vector in the current tangent plane: drop its normal
+// component and restore its length (the frame rotated, the spring did not stretch).
+// Same first-order rotation LIGGGHTS and LAMMPS use for the shear history.
+inline void rotate_into_plane(double *s, const double *n)
+{
+  const double mag0 = norm3(s);
+  if (mag0 == 0.0) return;
+  const double sn = dot3(s, n);
+  for (int k = 0; k < 3; ++k) s[k] -= sn * n[k];
+  const double mag1 = norm3(s);
+  if (mag1 > 0.0) {
+    const double scale = mag0 / mag1;
+    for (int k = 0; k < 3; ++k) s[k] *= scale;
+  }
+}
+
+// ---------------------------------------------------------------- pair kinematics
+// Relative motion of b with respect to a at the contact point, which divides the
+// centre distance in the ratio of the radii (la = d ra/(ra+rb) from a).
+struct Kinematics {
+  double n[3];      // unit normal a -> b
+  double d;         // centre distance
+  double la, lb;    // lever arms from a and b to the contact point
+  double vn;        // normal relative velocity (separating > 0)
+  double vt[3];     // tangential relative velocity of b at the contact point
+  double wn;        // relative spin about n (twist rate)
+  double ws[3];     // relative rotation rate perpendicular to n (bending rate)
+};
+
+inline void kinematics(const double *xa, const double *xb, const double *va, const double *vb,
+                       const double *wa, const double *wb, double ra, double rb, Kinematics &k)
+{
+  double r[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
+  k.d = norm3(r);
+  for (int c = 0; c < 3; ++c) k.n[c] = r[c] / k.d;
+  k.la = k.d * ra / (ra + rb);
+  k.lb = k.d - k.la;
+  double ca[3], cb[3], arm_a[3], arm_b[3];
+  for (int c = 0; c < 3; ++c) {
+    arm_a[c] = k.la * k.n[c];
+    arm_b[c] = -k.lb * k.n[c];
+  }
+  cross3(wa, arm_a, ca);
+  cross3(wb, arm_b, cb);
+  double vrel[3];
+  for (int c = 0; c < 3; ++c) vrel[c] = (vb[c] + cb[c]) - (va[c] + ca[c]);
+  k.vn = dot3(vrel, k.n);
+  for (int c = 0; c < 3; ++c) k.vt[c] = vrel[c] - k.vn * k.n[c];
+  double wrel[3] = {wb[0] - wa[0], wb[1] - wa[1], wb[2] - wa[2]};
+  k.wn = dot3(wrel, k.n);
+  for (int c = 0; c < 3; ++c) k.ws[c] = wrel[c] - k.wn * k.n[c];
+}
+
+// Force F_b and torques on a and b from a force acting at the contact point plus a
+// pure couple M_b on b (-M_b on a). Angular momentum is conserved exactly:
+// (x_b - x_a) x F_b + (la + lb)(-n) x F_b = 0 because la + lb = d.
+inline void torques(const Kinematics &k, const double *Fb, const double *Mb, double *Ta, double *Tb)
+{
+  double arm_a[3], arm_b[3], Fa[3];
+  for (int c = 0; c < 3; ++c) {
+    arm_a[c] = k.la * k.n[c];
+    arm_b[c] = -k.lb * k.n[c];
+    Fa[c] = -Fb[c];
+  }
+  cross3(arm_a, Fa, Ta);
+  cross3(arm_b, Fb, Tb);
+  for (int c = 0; c < 3; ++c) {
+    Ta[c] -= Mb[c];
+    Tb[c] += Mb[c];
+  }
+}
+
+// ---------------------------------------------------------------- contact model
+enum ContactModel { HERTZ = 0, LINEAR = 1 };
+
+struct ContactParams {
+  int model;
+  double Ystar, Gstar;  // Hertz: effective Young's and shear modulus [Pa]
+  double kn, kt;        // linear: spring constants [N/m]
+  double beta;          // damping from restitution: ln e / sqrt(ln^2 e + pi^2) (<= 0)
+  double mu;            // Coulomb friction coefficient
+};
+
+// Effective moduli for two grains of the same material (E, nu), as in LIGGGHTS:
+// Y* = E / (2 (1 - nu^2)),  G* = G / (2 (2 - nu)) with G = E / (2 (1 + nu)).
+inline double ystar(double E, double nu) { return E / (2.0 * (1.0 - nu * nu)); }
+inline double gstar(double E, double nu) { return E / (4.0 * (1.0 + nu) * (2.0 - nu)); }
+inline double beta_from_restitution(double e)
+{
+  const double pi = 3.14159265358979323846;
+  const double le = std::log(e);
+  return le / std::sqrt(le * le + pi * pi);
+}
+
+struct ContactResult {
+  double F[3];    // force on b
+  double energy;  // elastic energy (normal + tangential spring)
+};
+
+// Hertz-Mindlin (or linear) contact with Coulomb friction; shear[] is the
+// tangential spring displacement of b, updated in place. Damping: normal and
+// tangential dashpots of Tsuji type, 2 sqrt(5/6) |beta| sqrt(S m*) for Hertz,
+// 2 |beta| sqrt(k m*) for linear springs; e = 1 gives none.
+inline void contact(const Kinematics &k, double overlap, double Reff, double meff, double dt,
+                    const ContactParams &p, double *shear, ContactResult &out)
+{
+  double kn, kt, gn, gt, fel;
+  if (p.model == HERTZ) {
+    const double a = std::sqrt(Reff * overlap);  // contact radius
+    const double Sn = 2.0 * p.Ystar * a;
+    const double St = 8.0 * p.Gstar * a;
+    kn = 4.0 / 3.0 * p.Ystar * a;  // F = kn * overlap = 4/3 Y* sqrt(R) d^1.5
+    kt = St;
+    const double c = -2.0 * std::sqrt(5.0 / 6.0) * p.beta;
+    gn = c * std::sqrt(Sn * meff);
+    gt = c * std::sqrt(St * meff);
+    fel = kn * overlap;
+    out.energy = 0.4 * fel * overlap;  // integral of kn(d) d  =  2/5 F d
+  } else {
+    kn = p.kn;
+    kt = p.kt;
+    gn = -2.0 * p.beta * std::sqrt(kn * meff);
+    gt = -2.0 * p.beta * std::sqrt(kt * meff);
+    fel = kn * overlap;
+    out.energy = 0.5 * fel * overlap;
+  }
+  // the normal force never pulls (no cohesion outside bonds)
+  double fn = fel - gn * k.vn;
+  if (fn < 0.0) fn = 0.0;
+
+  rotate_into_plane(shear, k.n);
+  for (int c = 0; c < 3; ++c) shear[c] += k.vt[c] * dt;
+  double ft[3];
+  for (int c = 0; c < 3; ++c) ft[c] = -kt * shear[c] - gt * k.vt[c];
+  const double ftmag = norm3(ft);
+  const double fcrit = p.mu * fn;
+  if (ftmag > fcrit) {
+    // sliding: cap at the Coulomb limit; set the spring to what the capped force implies
+    const double s = (ftmag > 0.0) ? fcrit / ftmag : 0.0;
+    for (int c = 0; c < 3; ++c) {
+      ft[c] *= s;
+      shear[c] = (kt > 0.0) ? -(ft[c] + gt * k.vt[c]) / kt : 0.0;
+    }
+  }
+  const double s2 = dot3(shear, shear);
+  out.energy += 0.5 * kt * s2;
+  for (int c = 0; c < 3; ++c) out.F[c] = fn * k.n[c] + ft[c];
+}
+
+// ---------------------------------------------------------------- parallel bond
+enum BondMode { BOND_NONE = 0, BOND_PARALLEL = 1, BOND_BRITTLE = 2 };
+enum BreakMode { INTACT = 0, BROKEN_TENSION = 1, BROKEN_SHEAR = 2 };
+
+struct BondParams {
+  int mode;        // BondMode
+  double lambda;   // bond radius multiplier: Rb = lambda min(ra, rb)
+  double kn, ks;   // normal, shear stiffness per unit area [Pa/m]; kn < 0: from Eb
+  double Eb;       // bond modulus [Pa] (kn = Eb / (ra + rb)) when kn is not given
+  double kratio;   // kn / ks when ks is not given
+  double sigma_t;  // tensile strength [Pa]
+  double coh;      // cohesion [Pa]
+  double tanphi;   // tan of the bond friction angle
+  double damp;     // bond dashpot as a fraction of critical (normal and shear)
+};
+
+// Geometry of a bond (PC04 eq. 3): radius, area, moments of inertia.
+struct BondGeom {
+  double R, A, I, J;  // I = pi R^4/4 (bending), J = pi R^4/2 (polar)
+  double kn, ks;      // stiffness per unit area in use
+};
+
+inline void bond_geometry(const BondParams &p, double ra, double rb, BondGeom &g)
+{
+  const double pi = 3.14159265358979323846;
+  g.R = p.lambda * (ra < rb ? ra : rb);
+  g.A = pi * g.R * g.R;
+  g.I = 0.25 * pi * g.R * g.R * g.R * g.R;
+  g.J = 2.0 * g.I;
+  g.kn = (p.kn > 0.0) ? p.kn : p.Eb / (ra + rb);
+  g.ks = (p.ks > 0.0) ? p.ks : g.kn / p.kratio;
+}
+
+// Stored state of one bond (all on b, in the tag-ordered frame).
+struct BondState {
+  double L0;     // centre distance when the bond formed
+  double Fs[3];  // shear force
+  double Mt;     // twisting moment (scalar along n)
+  double Mb[3];  // bending moment
+};
+
+struct BondResult {
+  double F[3];      // force on b (elastic + dashpot)
+  double M[3];      // couple on b
+  double sigma;     // largest tensile stress on the bond periphery [Pa] (PC04 eq. 5)
+  double tau;       // largest shear stress [Pa] (PC04 eq. 5)
+  double strength_s;// shear strength c - sigma_bar tan(phi) with sigma_bar tension positive
+  double B;         // breaking measure max(sigma/sigma_t, tau/strength_s); break at B >= 1
+  int mode;         // the mode that B came from (BROKEN_TENSION or BROKEN_SHEAR)
+  double energy;    // elastic energy stored in the bond
+};
+
+// Advance one bond by one step (PC04 eq. 2-4): the normal force follows the
+// total stretch (equal to the increments for a straight bond, and free of drift),
+// shear force, twisting and bending moments are incremental in the rotating frame.
+inline void bond_update(const Kinematics &k, const BondGeom &g, const BondParams &p, double meff,
+                        double dt, BondState &s, BondResult &out)
+{
+  const double stretch = k.d - s.L0;          // > 0 in tension
+  const double fn_el = -g.kn * g.A * stretch;  // along n, on b
+  rotate_into_plane(s.Fs, k.n);
+  for (int c = 0; c < 3; ++c) s.Fs[c] -= g.ks * g.A * k.vt[c] * dt;
+  if (p.mode == BOND_PARALLEL) {
+    rotate_into_plane(s.Mb, k.n);
+    s.Mt -= g.ks * g.J * k.wn * dt;
+    for (int c = 0; c < 3; ++c) s.Mb[c] -= g.kn * g.I * k.ws[c] * dt;
+  } else {
+    s.Mt = 0.0;
+    s.Mb[0] = s.Mb[1] = s.Mb[2] = 0.0;
+  }
+  // dashpots (not stored, not part of the strength check)
+  const double cn = 2.0 * p.damp * std::sqrt(g.kn * g.A * meff);
+  const double cs = 2.0 * p.damp * std::sqrt(g.ks * g.A * meff);
+  const double fn = fn_el - cn * k.vn;
+  for (int c = 0; c < 3; ++c) {
+    out.F[c] = fn * k.n[c] + s.Fs[c] - cs * k.vt[c];
+    out.M[c] = s.Mt * k.n[c] + s.Mb[c];
+  }
+
+  // PC04 eq. 5: sigma_max = -Fn/A + |Mb| R / I, tau_max = |Fs|/A + |Mt| R / J
+  const double Fs_mag = norm3(s.Fs);
+  const double Mb_mag = norm3(s.Mb);
+  const double sigma_bar = -fn_el / g.A;  // mean normal stress, tension > 0
+  out.sigma = sigma_bar + Mb_mag * g.R / g.I;
+  out.tau = Fs_mag / g.A + std::fabs(s.Mt) * g.R / g.J;
+  out.strength_s = p.coh - sigma_bar * p.tanphi;
+  const double Bt = out.sigma / p.sigma_t;
+  double Bs;
+  if (out.strength_s > 0.0)
+    Bs = out.tau / out.strength_s;
+  else
+    Bs = (out.tau > 0.0) ? HUGE_VAL : 0.0;  // tension took all shear strength
+  if (Bt >= Bs) {
+    out.B = Bt;
+    out.mode = BROKEN_TENSION;
+  } else {
+    out.B = Bs;
+    out.mode = BROKEN_SHEAR;
+  }
+  out.energy = 0.5 * fn_el * fn_el / (g.kn * g.A) + 0.5 * Fs_mag * Fs_mag / (g.ks * g.A) +
+               0.5 * s.Mt * s.Mt / (g.ks * g.J) + 0.5 * Mb_mag * Mb_mag / (g.kn * g.I);
+}
+
+}  // namespace BondGran
+
+#endif

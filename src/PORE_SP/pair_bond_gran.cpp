@@ -1,0 +1,777 @@
+/* PORE_SP package for LIGGGHTS: pair_style bond/gran (adapter).
+   See pair_bond_gran.h for where the state lives and doc/pair_bond_gran.md. */
+
+#include "pair_bond_gran.h"
+
+#include <mpi.h>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace BondGranLayout;
+
+namespace {
+const char *STORE_ID = "bond_gran_store";
+const double PI = 3.14159265358979323846;
+}  // namespace
+
+/* ======================================================================
+   FixBondGranStore: per-atom bond and contact lists
+   fix bond_gran_store all bond/gran/store maxbond maxcontact [eventfile]
+   Created by pair bond/gran; users only read it (dump f_bond_gran_store[k],
+   thermo f_bond_gran_store[k]).
+   ====================================================================== */
+
+FixBondGranStore::FixBondGranStore(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), data(NULL), peratom(NULL), bonds_created(0), evfp(NULL)
+{
+  if (narg < 5) error->all(FLERR, "Illegal fix bond/gran/store command (created by pair bond/gran)");
+  maxbond = atoi(arg[3]);
+  maxcontact = atoi(arg[4]);
+  if (maxbond < 1 || maxcontact < 1) error->all(FLERR, "Fix bond/gran/store: maxbond and maxcontact must be >= 1");
+  if (narg > 5 && strcmp(arg[5], "none") != 0) event_file = arg[5];
+  rowsize = H_SIZE + maxbond * B_SIZE + maxcontact * C_SIZE;
+
+  restart_global = 1;
+  restart_peratom = 1;
+  peratom_flag = 1;
+  size_peratom_cols = 4;
+  peratom_freq = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  global_freq = 1;
+  extvector = 0;
+  nevery = 1;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  atom->add_callback(1);
+  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+
+  if (!event_file.empty() && comm->me == 0) {
+    evfp = fopen(event_file.c_str(), "w");
+    if (!evfp) error->one(FLERR, "Pair bond/gran: cannot open break_file for writing");
+    fprintf(evfp, "step,time,x,y,z,mode,tag_a,tag_b,B\n");
+    fflush(evfp);
+  }
+}
+
+FixBondGranStore::~FixBondGranStore()
+{
+  atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
+  memory->destroy(data);
+  memory->destroy(peratom);
+  if (evfp) fclose(evfp);
+}
+
+int FixBondGranStore::setmask() { return FixConst::END_OF_STEP; }
+
+void FixBondGranStore::init() {}
+
+// per-atom dump columns; also refreshed by compute_vector so thermo at any step is current
+void FixBondGranStore::update_peratom()
+{
+  for (int i = 0; i < atom->nlocal; ++i) {
+    peratom[i][0] = data[i][H_NB];
+    peratom[i][1] = data[i][H_BROKEN_T];
+    peratom[i][2] = data[i][H_BROKEN_S];
+    peratom[i][3] = data[i][H_NC];
+  }
+}
+
+void FixBondGranStore::end_of_step()
+{
+  update_peratom();
+  flush_events();
+}
+
+void FixBondGranStore::post_run() { flush_events(); }
+
+// Break events are written by rank 0 as CSV (ParaView: CSV reader + Table To Points).
+void FixBondGranStore::flush_events()
+{
+  if (event_file.empty()) {
+    events.clear();
+    return;
+  }
+  int nme = static_cast<int>(events.size()), nall = 0;
+  MPI_Allreduce(&nme, &nall, 1, MPI_INT, MPI_SUM, world);
+  if (nall == 0) return;
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs);
+  MPI_Gather(&nme, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  std::vector<double> all(comm->me == 0 ? nall : 1);
+  if (comm->me == 0)
+    for (int p = 0, off = 0; p < comm->nprocs; ++p) {
+      displs[p] = off;
+      off += counts[p];
+    }
+  MPI_Gatherv(events.empty() ? NULL : events.data(), nme, MPI_DOUBLE, all.data(), counts.data(),
+              displs.data(), MPI_DOUBLE, 0, world);
+  if (comm->me == 0 && evfp) {
+    for (int k = 0; k + EV_SIZE <= nall; k += EV_SIZE) {
+      const double *e = &all[k];
+      fprintf(evfp, "%.0f,%.10g,%.10g,%.10g,%.10g,%s,%.0f,%.0f,%.8g\n", e[EV_STEP], e[EV_TIME], e[EV_X],
+              e[EV_Y], e[EV_Z], e[EV_MODE] == BondGran::BROKEN_TENSION ? "tension" : "shear", e[EV_TAGA],
+              e[EV_TAGB], e[EV_B]);
+    }
+    fflush(evfp);
+  }
+  events.clear();
+}
+
+// [1] intact bonds, [2] bonds broken in tension, [3] in shear, [4] contacts.
+// Each pair is stored on both of its atoms, hence the halving.
+double FixBondGranStore::compute_vector(int n)
+{
+  double mine = 0.0, all = 0.0;
+  const int col[4] = {H_NB, H_BROKEN_T, H_BROKEN_S, H_NC};
+  for (int i = 0; i < atom->nlocal; ++i) mine += data[i][col[n]];
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return 0.5 * all;
+}
+
+void FixBondGranStore::grow_arrays(int nmax)
+{
+  memory->grow(data, nmax, rowsize, "bond/gran/store:data");
+  memory->grow(peratom, nmax, 4, "bond/gran/store:peratom");
+  array_atom = peratom;
+}
+
+void FixBondGranStore::copy_arrays(int i, int j, int)
+{
+  memcpy(data[j], data[i], sizeof(double) * rowsize);
+  memcpy(peratom[j], peratom[i], sizeof(double) * 4);
+}
+
+void FixBondGranStore::set_arrays(int i)
+{
+  memset(data[i], 0, sizeof(double) * rowsize);
+  memset(peratom[i], 0, sizeof(double) * 4);
+}
+
+int FixBondGranStore::used_size(int i) const
+{
+  return H_SIZE + static_cast<int>(data[i][H_NB]) * B_SIZE + static_cast<int>(data[i][H_NC]) * C_SIZE;
+}
+
+// exchange/restart buffers carry only the used slots: header, bonds, contacts
+int FixBondGranStore::pack_exchange(int i, double *buf)
+{
+  const int nb = static_cast<int>(data[i][H_NB]), nc = static_cast<int>(data[i][H_NC]);
+  int m = 0;
+  for (int c = 0; c < H_SIZE; ++c) buf[m++] = data[i][c];
+  for (int k = 0; k < nb * B_SIZE; ++k) buf[m++] = bond(i, 0)[k];
+  for (int k = 0; k < nc * C_SIZE; ++k) buf[m++] = contact(i, 0)[k];
+  return m;
+}
+
+int FixBondGranStore::unpack_exchange(int nlocal, double *buf)
+{
+  set_arrays(nlocal);
+  int m = 0;
+  for (int c = 0; c < H_SIZE; ++c) data[nlocal][c] = buf[m++];
+  const int nb = static_cast<int>(data[nlocal][H_NB]), nc = static_cast<int>(data[nlocal][H_NC]);
+  if (nb > maxbond || nc > maxcontact) error->one(FLERR, "Pair bond/gran: atom arrived with more bonds/contacts than maxbond/maxcontact");
+  for (int k = 0; k < nb * B_SIZE; ++k) bond(nlocal, 0)[k] = buf[m++];
+  for (int k = 0; k < nc * C_SIZE; ++k) contact(nlocal, 0)[k] = buf[m++];
+  peratom[nlocal][0] = nb;
+  peratom[nlocal][1] = data[nlocal][H_BROKEN_T];
+  peratom[nlocal][2] = data[nlocal][H_BROKEN_S];
+  peratom[nlocal][3] = nc;
+  return m;
+}
+
+int FixBondGranStore::pack_restart(int i, double *buf)
+{
+  const int m = pack_exchange(i, buf + 1);
+  buf[0] = m + 1;
+  return m + 1;
+}
+
+void FixBondGranStore::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  unpack_exchange(nlocal, &extra[nlocal][m]);
+}
+
+int FixBondGranStore::size_restart(int i) { return used_size(i) + 1; }
+int FixBondGranStore::maxsize_restart() { return rowsize + 1; }
+
+void FixBondGranStore::write_restart(FILE *fp)
+{
+  double list[1] = {static_cast<double>(bonds_created)};
+  if (comm->me == 0) {
+    int size = sizeof(list);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 1, fp);
+  }
+}
+
+void FixBondGranStore::restart(char *buf)
+{
+  double *list = reinterpret_cast<double *>(buf);
+  bonds_created = static_cast<int>(list[0]);
+}
+
+double FixBondGranStore::memory_usage() { return atom->nmax * (rowsize + 4) * sizeof(double); }
+
+/* ======================================================================
+   PairBondGran
+   ====================================================================== */
+
+PairBondGran::PairBondGran(LAMMPS *lmp)
+    : Pair(lmp), ntypes_(0), bond_tol_(0.01), create_step_(-1), maxbond_(16), maxcontact_(16),
+      maxrad_(0.0), list_(NULL), store_(NULL), stamp_(0.0)
+{
+  single_enable = 0;
+  restartinfo = 0;  // pair_style/pair_coeff are re-issued after read_restart; bonds are in the store
+  no_virial_fdotr_compute = 1;
+}
+
+PairBondGran::~PairBondGran()
+{
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+void PairBondGran::allocate()
+{
+  allocated = 1;
+  ntypes_ = atom->ntypes;
+  memory->create(setflag, ntypes_ + 1, ntypes_ + 1, "pair:setflag");
+  memory->create(cutsq, ntypes_ + 1, ntypes_ + 1, "pair:cutsq");
+  for (int i = 0; i <= ntypes_; ++i)
+    for (int j = 0; j <= ntypes_; ++j) setflag[i][j] = 0;
+  coeffs_.assign((ntypes_ + 1) * (ntypes_ + 1), Coeff());
+}
+
+double PairBondGran::number(const char *kw, const char *val)
+{
+  char *end = NULL;
+  const double v = strtod(val, &end);
+  if (end == val || *end != '\0' || !std::isfinite(v)) {
+    char msg[256];
+    snprintf(msg, sizeof(msg), "Pair bond/gran: keyword '%s' needs a number, got '%s'", kw, val);
+    error->all(FLERR, msg);
+  }
+  return v;
+}
+
+// pair_style bond/gran [bond_create first|none|N] [bond_tol t] [maxbond n] [maxcontact n] [break_file f]
+void PairBondGran::settings(int narg, char **arg)
+{
+  char msg[256];
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    const char *kw = arg[iarg];
+    if (iarg + 1 >= narg) {
+      snprintf(msg, sizeof(msg), "Pair bond/gran: keyword '%s' needs a value", kw);
+      error->all(FLERR, msg);
+    }
+    const char *val = arg[iarg + 1];
+    if (strcmp(kw, "bond_create") == 0) {
+      if (strcmp(val, "first") == 0)
+        create_step_ = -1;
+      else if (strcmp(val, "none") == 0)
+        create_step_ = -2;
+      else {
+        const double s = number(kw, val);
+        if (s < 0 || s != std::floor(s)) {
+          snprintf(msg, sizeof(msg), "Pair bond/gran: bond_create must be first, none or a step >= 0, got '%s'", val);
+          error->all(FLERR, msg);
+        }
+        create_step_ = static_cast<bigint>(s);
+      }
+    } else if (strcmp(kw, "bond_tol") == 0) {
+      bond_tol_ = number(kw, val);
+      if (bond_tol_ < 0.0) {
+        snprintf(msg, sizeof(msg), "Pair bond/gran: bond_tol must be >= 0, got '%s'", val);
+        error->all(FLERR, msg);
+      }
+    } else if (strcmp(kw, "maxbond") == 0 || strcmp(kw, "maxcontact") == 0) {
+      const double v = number(kw, val);
+      if (v < 1 || v != std::floor(v) || v > 1000) {
+        snprintf(msg, sizeof(msg), "Pair bond/gran: %s must be an integer in [1,1000], got '%s'", kw, val);
+        error->all(FLERR, msg);
+      }
+      (strcmp(kw, "maxbond") == 0 ? maxbond_ : maxcontact_) = static_cast<int>(v);
+    } else if (strcmp(kw, "break_file") == 0) {
+      event_file_ = val;
+    } else {
+      snprintf(msg, sizeof(msg), "Pair bond/gran: unknown keyword '%s'", kw);
+      error->all(FLERR, msg);
+    }
+  }
+}
+
+/* pair_coeff I J keyword value ...
+   contact: model hertz|linear (hertz), E [Pa], nu, kn [N/m], kt [N/m] (linear), e, mu
+   bond:    bond parallel|brittle|none (parallel), lambda (1), kn_b [Pa/m] | Eb [Pa],
+            ks_b [Pa/m] | kratio, sigma_t [Pa], coh [Pa], phi [deg], damp_b (0) */
+void PairBondGran::coeff(int narg, char **arg)
+{
+  if (narg < 2) error->all(FLERR, "Pair bond/gran: pair_coeff needs I J and keywords");
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  force->bounds(arg[0], atom->ntypes, ilo, ihi);
+  force->bounds(arg[1], atom->ntypes, jlo, jhi);
+  char msg[300];
+
+  const double UNSET = -1.0;
+  int model = BondGran::HERTZ, bmode = BondGran::BOND_PARALLEL;
+  double E = UNSET, nu = UNSET, kn = UNSET, kt = UNSET, e = UNSET, mu = UNSET;
+  double lambda = 1.0, knb = UNSET, Eb = UNSET, ksb = UNSET, kratio = UNSET, st = UNSET, coh = UNSET,
+         phi = UNSET, damp = 0.0;
+  struct Num { const char *kw; double *dst; double lo; bool open_lo; };
+  const Num nums[] = {{"E", &E, 0, true},        {"nu", &nu, -1, true},       {"kn", &kn, 0, true},
+                      {"kt", &kt, 0, false},     {"e", &e, 0, true},          {"mu", &mu, 0, false},
+                      {"lambda", &lambda, 0, true}, {"kn_b", &knb, 0, true},  {"Eb", &Eb, 0, true},
+                      {"ks_b", &ksb, 0, true},   {"kratio", &kratio, 0, true}, {"sigma_t", &st, 0, true},
+                      {"coh", &coh, 0, true},    {"phi", &phi, 0, false},     {"damp_b", &damp, 0, false}};
+  for (int iarg = 2; iarg < narg; iarg += 2) {
+    const char *kw = arg[iarg];
+    if (iarg + 1 >= narg) {
+      snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff keyword '%s' needs a value", kw);
+      error->all(FLERR, msg);
+    }
+    const char *val = arg[iarg + 1];
+    if (strcmp(kw, "model") == 0) {
+      if (strcmp(val, "hertz") == 0) model = BondGran::HERTZ;
+      else if (strcmp(val, "linear") == 0) model = BondGran::LINEAR;
+      else {
+        snprintf(msg, sizeof(msg), "Pair bond/gran: model must be hertz or linear, got '%s'", val);
+        error->all(FLERR, msg);
+      }
+      continue;
+    }
+    if (strcmp(kw, "bond") == 0) {
+      if (strcmp(val, "parallel") == 0) bmode = BondGran::BOND_PARALLEL;
+      else if (strcmp(val, "brittle") == 0) bmode = BondGran::BOND_BRITTLE;
+      else if (strcmp(val, "none") == 0) bmode = BondGran::BOND_NONE;
+      else {
+        snprintf(msg, sizeof(msg), "Pair bond/gran: bond must be parallel, brittle or none, got '%s'", val);
+        error->all(FLERR, msg);
+      }
+      continue;
+    }
+    bool found = false;
+    for (const Num &nm : nums)
+      if (strcmp(kw, nm.kw) == 0) {
+        const double v = number(kw, val);
+        if (v < nm.lo || (nm.open_lo && v == nm.lo)) {
+          snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff %s must be %s %g, got '%s'", kw,
+                   nm.open_lo ? ">" : ">=", nm.lo, val);
+          error->all(FLERR, msg);
+        }
+        *nm.dst = v;
+        found = true;
+      }
+    if (!found) {
+      snprintf(msg, sizeof(msg), "Pair bond/gran: unknown pair_coeff keyword '%s'", kw);
+      error->all(FLERR, msg);
+    }
+  }
+  auto need = [&](double v, const char *kw, const char *why) {
+    if (v == UNSET) {
+      snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff %s %s needs '%s'", arg[0], arg[1], kw);
+      (void)why;
+      error->all(FLERR, msg);
+    }
+  };
+  Coeff c;
+  c.E = E;
+  c.nu = nu;
+  c.e = e;
+  need(e, "e", "restitution");
+  need(mu, "mu", "friction");
+  if (e > 1.0) {
+    snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff e must be in (0,1], got %g", e);
+    error->all(FLERR, msg);
+  }
+  c.contact.model = model;
+  c.contact.beta = BondGran::beta_from_restitution(e);
+  c.contact.mu = mu;
+  c.contact.Ystar = c.contact.Gstar = c.contact.kn = c.contact.kt = 0.0;
+  if (model == BondGran::HERTZ) {
+    need(E, "E", "");
+    need(nu, "nu", "");
+    if (nu >= 0.5) {
+      snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff nu must be < 0.5, got %g", nu);
+      error->all(FLERR, msg);
+    }
+    c.contact.Ystar = BondGran::ystar(E, nu);
+    c.contact.Gstar = BondGran::gstar(E, nu);
+  } else {
+    need(kn, "kn", "");
+    need(kt, "kt", "");
+    c.contact.kn = kn;
+    c.contact.kt = kt;
+  }
+  c.bond.mode = bmode;
+  c.bond.lambda = lambda;
+  c.bond.kn = knb > 0 ? knb : -1.0;
+  c.bond.Eb = Eb > 0 ? Eb : 0.0;
+  c.bond.ks = ksb > 0 ? ksb : -1.0;
+  c.bond.kratio = kratio > 0 ? kratio : 0.0;
+  c.bond.damp = damp;
+  c.bond.sigma_t = c.bond.coh = c.bond.tanphi = 0.0;
+  if (bmode != BondGran::BOND_NONE) {
+    if (knb == UNSET && Eb == UNSET)
+      error->all(FLERR, "Pair bond/gran: a bonded pair_coeff needs 'kn_b' or 'Eb'");
+    if (knb != UNSET && Eb != UNSET)
+      error->all(FLERR, "Pair bond/gran: give either 'kn_b' or 'Eb', not both");
+    if (ksb == UNSET && kratio == UNSET)
+      error->all(FLERR, "Pair bond/gran: a bonded pair_coeff needs 'ks_b' or 'kratio'");
+    if (ksb != UNSET && kratio != UNSET)
+      error->all(FLERR, "Pair bond/gran: give either 'ks_b' or 'kratio', not both");
+    need(st, "sigma_t", "");
+    need(coh, "coh", "");
+    need(phi, "phi", "");
+    if (phi >= 90.0) {
+      snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff phi must be in [0,90) degrees, got %g", phi);
+      error->all(FLERR, msg);
+    }
+    c.bond.sigma_t = st;
+    c.bond.coh = coh;
+    c.bond.tanphi = std::tan(phi * PI / 180.0);
+  }
+  int count = 0;
+  for (int i = ilo; i <= ihi; ++i)
+    for (int j = (jlo > i ? jlo : i); j <= jhi; ++j) {
+      cf(i, j) = c;
+      cf(j, i) = c;
+      setflag[i][j] = 1;
+      ++count;
+    }
+  if (count == 0) error->all(FLERR, "Pair bond/gran: pair_coeff types out of range");
+}
+
+void PairBondGran::init_style()
+{
+  if (force->newton_pair)
+    error->all(FLERR, "Pair bond/gran requires 'newton off' (per-pair state is kept on both atoms)");
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Pair bond/gran requires atom_style granular (radius, rmass, omega, torque)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair bond/gran requires ghost velocities: use 'communicate single vel yes'");
+  if (atom->map_style == 0) error->all(FLERR, "Pair bond/gran requires 'atom_modify map array' (or hash)");
+
+  int irequest = neighbor->request(this);
+  neighbor->requests[irequest]->half = 0;
+  neighbor->requests[irequest]->gran = 1;
+
+  int ifix = modify->find_fix(STORE_ID);
+  if (ifix < 0) {
+    char mb[32], mc[32], fname[512];
+    snprintf(mb, sizeof(mb), "%d", maxbond_);
+    snprintf(mc, sizeof(mc), "%d", maxcontact_);
+    snprintf(fname, sizeof(fname), "%s", event_file_.empty() ? "none" : event_file_.c_str());
+    char *args[6] = {const_cast<char *>(STORE_ID), const_cast<char *>("all"),
+                     const_cast<char *>("bond/gran/store"), mb, mc, fname};
+    modify->add_fix(6, args);
+    ifix = modify->find_fix(STORE_ID);
+  }
+  store_ = dynamic_cast<FixBondGranStore *>(modify->fix[ifix]);
+  if (!store_) error->all(FLERR, "Pair bond/gran: fix ID bond_gran_store is taken by another fix");
+
+  double mr = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) mr = std::max(mr, atom->radius[i]);
+  MPI_Allreduce(&mr, &maxrad_, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (maxrad_ <= 0.0) error->all(FLERR, "Pair bond/gran: no particles with a radius > 0 (create atoms before the run)");
+  if (bond_tol_ * maxrad_ > neighbor->skin && comm->me == 0)
+    error->warning(FLERR, "Pair bond/gran: bond_tol * max radius exceeds the neighbour skin; pairs with "
+                          "such gaps are not in the list and will not be bonded");
+}
+
+void PairBondGran::init_list(int, NeighList *ptr) { list_ = ptr; }
+
+// Ghost cutoff: the largest contact distance plus the largest bond gap allowed at
+// creation; bonded partners are found by tag among owned and ghost atoms.
+double PairBondGran::init_one(int i, int j)
+{
+  if (!setflag[i][j] && !setflag[j][i]) {
+    char msg[128];
+    snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff %d %d is missing", i, j);
+    error->all(FLERR, msg);
+  }
+  if (!setflag[i][j]) cf(i, j) = cf(j, i);
+  return 2.0 * maxrad_ * (1.0 + bond_tol_);
+}
+
+int PairBondGran::find_bond(int i, double tag)
+{
+  const int nb = static_cast<int>(store_->data[i][H_NB]);
+  for (int k = 0; k < nb; ++k)
+    if (store_->bond(i, k)[B_TAG] == tag) return k;
+  return -1;
+}
+
+int PairBondGran::find_contact(int i, double tag)
+{
+  const int nc = static_cast<int>(store_->data[i][H_NC]);
+  for (int k = 0; k < nc; ++k)
+    if (store_->contact(i, k)[C_TAG] == tag) return k;
+  return -1;
+}
+
+double *PairBondGran::add_contact(int i, double tag)
+{
+  const int nc = static_cast<int>(store_->data[i][H_NC]);
+  if (nc >= store_->maxcontact) {
+    char msg[200];
+    snprintf(msg, sizeof(msg), "Pair bond/gran: atom %d has more than maxcontact = %d contacts; raise maxcontact",
+             static_cast<int>(atom->tag[i]), store_->maxcontact);
+    error->one(FLERR, msg);
+  }
+  double *c = store_->contact(i, nc);
+  for (int s = 0; s < C_SIZE; ++s) c[s] = 0.0;
+  c[C_TAG] = tag;
+  store_->data[i][H_NC] = nc + 1;
+  return c;
+}
+
+void PairBondGran::remove_bond(int i, int k)
+{
+  const int nb = static_cast<int>(store_->data[i][H_NB]);
+  if (k != nb - 1) memcpy(store_->bond(i, k), store_->bond(i, nb - 1), sizeof(double) * B_SIZE);
+  store_->data[i][H_NB] = nb - 1;
+}
+
+void PairBondGran::remove_contact(int i, int k)
+{
+  const int nc = static_cast<int>(store_->data[i][H_NC]);
+  if (k != nc - 1) memcpy(store_->contact(i, k), store_->contact(i, nc - 1), sizeof(double) * C_SIZE);
+  store_->data[i][H_NC] = nc - 1;
+}
+
+// Runs once (first compute of the first run, or at the requested step): bond every
+// listed pair whose gap is below bond_tol * min(ri, rj) and whose types are bonded.
+// A pair with a ghost partner is bonded on each rank from that rank's owned atom.
+void PairBondGran::create_bonds()
+{
+  double **x = atom->x;
+  double *radius = atom->radius;
+  int *type = atom->type;
+  int *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int inum = list_->inum;
+  int *ilist = list_->ilist, *numneigh = list_->numneigh, **firstneigh = list_->firstneigh;
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    for (int jj = 0; jj < numneigh[i]; ++jj) {
+      const int j = firstneigh[i][jj] & NEIGHMASK;
+      if (cf(type[i], type[j]).bond.mode == BondGran::BOND_NONE) continue;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double gap = d - radius[i] - radius[j];
+      if (gap >= bond_tol_ * std::min(radius[i], radius[j])) continue;
+      const int ends[2] = {i, j};
+      for (int e = 0; e < 2; ++e) {
+        const int me = ends[e], other = ends[1 - e];
+        if (me >= nlocal) continue;
+        if (find_bond(me, tag[other]) >= 0) continue;
+        const int nb = static_cast<int>(store_->data[me][H_NB]);
+        if (nb >= store_->maxbond) {
+          char msg[200];
+          snprintf(msg, sizeof(msg), "Pair bond/gran: atom %d would get more than maxbond = %d bonds; raise maxbond",
+                   tag[me], store_->maxbond);
+          error->one(FLERR, msg);
+        }
+        double *b = store_->bond(me, nb);
+        for (int s = 0; s < B_SIZE; ++s) b[s] = 0.0;
+        b[B_TAG] = tag[other];
+        b[B_L0] = d;
+        store_->data[me][H_NB] = nb + 1;
+      }
+    }
+  }
+  store_->bonds_created = 1;
+}
+
+void PairBondGran::compute(int eflag, int vflag)
+{
+  if (eflag || vflag)
+    ev_setup(eflag, vflag);
+  else
+    evflag = vflag_fdotr = eflag_global = vflag_global = eflag_atom = vflag_atom = 0;
+
+  const bigint step = update->ntimestep;
+  if (!store_->bonds_created &&
+      ((create_step_ == -1) || (create_step_ >= 0 && step >= create_step_)))
+    create_bonds();
+
+  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+  double *radius = atom->radius, *rmass = atom->rmass;
+  int *type = atom->type, *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+  stamp_ += 1.0;
+
+  BondGran::Kinematics k;
+  double Ta[3], Tb[3];
+  const double zero3[3] = {0.0, 0.0, 0.0};
+
+  // ---------------- contacts: every touching pair of the granular list
+  const int inum = list_->inum;
+  int *ilist = list_->ilist, *numneigh = list_->numneigh, **firstneigh = list_->firstneigh;
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    for (int jj = 0; jj < numneigh[i]; ++jj) {
+      const int j = firstneigh[i][jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double radsum = radius[i] + radius[j];
+      const int ki = find_contact(i, tag[j]);
+      const int kj = (j < nlocal) ? find_contact(j, tag[i]) : -1;
+      if (rsq >= radsum * radsum) {
+        // not touching: the tangential spring is forgotten
+        if (ki >= 0) remove_contact(i, ki);
+        if (kj >= 0) remove_contact(j, kj);
+        continue;
+      }
+      double *ci = (ki >= 0) ? store_->contact(i, ki) : add_contact(i, tag[j]);
+      double *cj = NULL;
+      if (j < nlocal) cj = (kj >= 0) ? store_->contact(j, kj) : add_contact(j, tag[i]);
+
+      // tag order: a = lower tag
+      const int a = (tag[i] < tag[j]) ? i : j, b = (a == i) ? j : i;
+      BondGran::kinematics(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a], radius[b], k);
+      const double overlap = radsum - k.d;
+      const double Reff = radius[a] * radius[b] / radsum;
+      const double meff = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
+      BondGran::ContactResult cr;
+      double shear[3] = {ci[C_SHEAR], ci[C_SHEAR + 1], ci[C_SHEAR + 2]};
+      BondGran::contact(k, overlap, Reff, meff, dt, cf(type[a], type[b]).contact, shear, cr);
+      for (int c = 0; c < 3; ++c) {
+        ci[C_SHEAR + c] = shear[c];
+        if (cj) cj[C_SHEAR + c] = shear[c];
+      }
+      ci[C_STAMP] = stamp_;
+      if (cj) cj[C_STAMP] = stamp_;
+
+      BondGran::torques(k, cr.F, zero3, Ta, Tb);
+      if (a < nlocal)
+        for (int c = 0; c < 3; ++c) {
+          f[a][c] -= cr.F[c];
+          torque[a][c] += Ta[c];
+        }
+      if (b < nlocal)
+        for (int c = 0; c < 3; ++c) {
+          f[b][c] += cr.F[c];
+          torque[b][c] += Tb[c];
+        }
+      if (evflag) {
+        const double s = (i == b) ? 1.0 : -1.0;  // force on i
+        ev_tally_xyz(i, j, nlocal, 0, cr.energy, 0.0, s * cr.F[0], s * cr.F[1], s * cr.F[2], dx, dy, dz);
+      }
+    }
+  }
+  // contacts not seen in this call (pair left the list, atom lost) are dropped
+  for (int i = 0; i < nlocal; ++i)
+    for (int kk = static_cast<int>(store_->data[i][H_NC]) - 1; kk >= 0; --kk)
+      if (store_->contact(i, kk)[C_STAMP] != stamp_) remove_contact(i, kk);
+
+  // ---------------- bonds: from each owned atom's list, partners found by tag
+  for (int i = 0; i < nlocal; ++i) {
+    int kk = 0;
+    while (kk < static_cast<int>(store_->data[i][H_NB])) {
+      double *bi = store_->bond(i, kk);
+      const int jtag = static_cast<int>(bi[B_TAG]);
+      const int jm = atom->map(jtag);
+      if (jm < 0) {
+        char msg[256];
+        snprintf(msg, sizeof(msg), "Pair bond/gran: bond partner %d of atom %d is not on this rank nor a ghost; "
+                 "raise the ghost cutoff ('communicate single cutoff ...')", jtag, tag[i]);
+        error->one(FLERR, msg);
+      }
+      const int j = domain->closest_image(i, jm);
+      // an owned pair is computed once, from its lower tag
+      if (j < nlocal && tag[i] > tag[j]) {
+        ++kk;
+        continue;
+      }
+      double *bj = NULL;
+      int kj = -1;
+      if (j < nlocal) {
+        kj = find_bond(j, tag[i]);
+        if (kj < 0) error->one(FLERR, "Pair bond/gran: bond stored on one atom only (internal error)");
+        bj = store_->bond(j, kj);
+      }
+      const int a = (tag[i] < tag[j]) ? i : j, b = (a == i) ? j : i;
+      const Coeff &co = cf(type[a], type[b]);
+      BondGran::kinematics(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a], radius[b], k);
+      BondGran::BondGeom g;
+      BondGran::bond_geometry(co.bond, radius[a], radius[b], g);
+      BondGran::BondState s;
+      s.L0 = bi[B_L0];
+      for (int c = 0; c < 3; ++c) {
+        s.Fs[c] = bi[B_FS + c];
+        s.Mb[c] = bi[B_MB + c];
+      }
+      s.Mt = bi[B_MT];
+      const double meff = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
+      BondGran::BondResult br;
+      BondGran::bond_update(k, g, co.bond, meff, dt, s, br);
+
+      if (br.B >= 1.0) {
+        // broken: no force from this step on; the pair carries on as a contact
+        const int col = (br.mode == BondGran::BROKEN_TENSION) ? H_BROKEN_T : H_BROKEN_S;
+        store_->data[i][col] += 1.0;
+        if (j < nlocal) store_->data[j][col] += 1.0;
+        if (tag[i] < tag[j] && !store_->event_file.empty()) {  // recorded once, by the lower tag's owner
+          const double ev[FixBondGranStore::EV_SIZE] = {
+              static_cast<double>(step), update->atime + (step - update->atimestep) * dt,
+              x[a][0] + k.la * k.n[0], x[a][1] + k.la * k.n[1], x[a][2] + k.la * k.n[2],
+              static_cast<double>(br.mode), static_cast<double>(tag[a]), static_cast<double>(tag[b]), br.B};
+          store_->events.insert(store_->events.end(), ev, ev + FixBondGranStore::EV_SIZE);
+        }
+        remove_bond(i, kk);
+        if (j < nlocal) remove_bond(j, kj);
+        continue;
+      }
+      for (double *dst : {bi, bj}) {
+        if (!dst) continue;
+        for (int c = 0; c < 3; ++c) {
+          dst[B_FS + c] = s.Fs[c];
+          dst[B_MB + c] = s.Mb[c];
+        }
+        dst[B_MT] = s.Mt;
+      }
+      BondGran::torques(k, br.F, br.M, Ta, Tb);
+      if (a < nlocal)
+        for (int c = 0; c < 3; ++c) {
+          f[a][c] -= br.F[c];
+          torque[a][c] += Ta[c];
+        }
+      if (b < nlocal)
+        for (int c = 0; c < 3; ++c) {
+          f[b][c] += br.F[c];
+          torque[b][c] += Tb[c];
+        }
+      if (evflag) {
+        const double sgn = (i == b) ? 1.0 : -1.0;
+        ev_tally_xyz(i, j, nlocal, 0, br.energy, 0.0, sgn * br.F[0], sgn * br.F[1], sgn * br.F[2],
+                     x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+      }
+      ++kk;
+    }
+  }
+}
