@@ -282,15 +282,21 @@ void FixSPWallServo::init()
   }
 }
 
-void FixSPWallServo::setup(int vflag)
+// Smallest radius of the group, for the automatic vmax (collective). 0 if the group
+// is empty; then it is looked for again each step until particles appear (insertion).
+void FixSPWallServo::find_rmin()
 {
-  // smallest radius of the group, for the automatic vmax
   double rmin = 1.0e300;
   for (int i = 0; i < atom->nlocal; ++i)
     if ((atom->mask[i] & groupbit) && atom->radius[i] > 0.0 && atom->radius[i] < rmin)
       rmin = atom->radius[i];
   MPI_Allreduce(&rmin, &rmin_, 1, MPI_DOUBLE, MPI_MIN, world);
   if (rmin_ >= 1.0e300) rmin_ = 0.0;
+}
+
+void FixSPWallServo::setup(int vflag)
+{
+  find_rmin();
   if (mode_ == MODE_VELOCITY) vw_ = eval(target_);
   post_force(vflag);
 }
@@ -354,6 +360,7 @@ void FixSPWallServo::wall_forces()
 
   if (mode_ == MODE_STRESS) {
     const double Ft = eval(target_) * A;
+    if (vmax_ <= 0.0 && rmin_ <= 0.0) find_rmin();
     // opening moves a lo face to -axis, a hi face to +axis
     double vn = PoreSP::servo_velocity(glob[0], Ft, -side_, gain_, glob[1], glob[2], update->dt,
                                        alpha_, vmax_in_use());

@@ -82,6 +82,7 @@ class FixSPWallServo : public Fix {
   double eval(Value &v);
   double area();
   double vmax_in_use() const;
+  void find_rmin();
   void wall_forces();
 };
 

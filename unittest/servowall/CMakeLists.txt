@@ -16,6 +16,10 @@ foreach(np 2 3)
   set_tests_properties(servowall_stress_np${np} PROPERTIES FIXTURES_REQUIRED servowall_stress_ref)
 endforeach()
 
+# the same with the fixed-gain law (0.5 m/s per unit relative force error)
+poresp_deck_test(NAME servowall_stress_gain DECK stress_box.in NP 1 VARS gain=0.5
+                 CHECK check_stress.py TIMEOUT 120)
+
 # velocity wall, then its continuation from the restart file
 poresp_deck_test(NAME servowall_velocity DECK velocity_wall.in NP 1
                  CHECK check_velocity.py CHECK_ARGS first TIMEOUT 60)
