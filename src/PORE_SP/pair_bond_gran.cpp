@@ -320,6 +320,7 @@ void PairBondGran::settings(int narg, char **arg)
       error->all(FLERR, msg);
     }
   }
+  attach_store();
 }
 
 /* pair_coeff I J keyword value ...
@@ -464,6 +465,27 @@ void PairBondGran::coeff(int narg, char **arg)
   if (count == 0) error->all(FLERR, "Pair bond/gran: pair_coeff types out of range");
 }
 
+// The store is created by pair_style (so thermo/dump can name it before the first
+// run, and so a store read from a restart file gets its per-atom data back), and
+// looked up again in init_style.
+void PairBondGran::attach_store()
+{
+  int ifix = modify->find_fix(STORE_ID);
+  if (ifix < 0) {
+    char mb[32], mc[32], fname[512];
+    snprintf(mb, sizeof(mb), "%d", maxbond_);
+    snprintf(mc, sizeof(mc), "%d", maxcontact_);
+    snprintf(fname, sizeof(fname), "%s", event_file_.empty() ? "none" : event_file_.c_str());
+    char *args[6] = {const_cast<char *>(STORE_ID), const_cast<char *>("all"),
+                     const_cast<char *>("bond/gran/store"), mb, mc, fname};
+    modify->add_fix(6, args);
+    ifix = modify->find_fix(STORE_ID);
+  }
+  store_ = dynamic_cast<FixBondGranStore *>(modify->fix[ifix]);
+  if (!store_) error->all(FLERR, "Pair bond/gran: fix ID bond_gran_store is taken by another fix");
+
+}
+
 void PairBondGran::init_style()
 {
   if (force->newton_pair)
@@ -478,19 +500,7 @@ void PairBondGran::init_style()
   neighbor->requests[irequest]->half = 0;
   neighbor->requests[irequest]->gran = 1;
 
-  int ifix = modify->find_fix(STORE_ID);
-  if (ifix < 0) {
-    char mb[32], mc[32], fname[512];
-    snprintf(mb, sizeof(mb), "%d", maxbond_);
-    snprintf(mc, sizeof(mc), "%d", maxcontact_);
-    snprintf(fname, sizeof(fname), "%s", event_file_.empty() ? "none" : event_file_.c_str());
-    char *args[6] = {const_cast<char *>(STORE_ID), const_cast<char *>("all"),
-                     const_cast<char *>("bond/gran/store"), mb, mc, fname};
-    modify->add_fix(6, args);
-    ifix = modify->find_fix(STORE_ID);
-  }
-  store_ = dynamic_cast<FixBondGranStore *>(modify->fix[ifix]);
-  if (!store_) error->all(FLERR, "Pair bond/gran: fix ID bond_gran_store is taken by another fix");
+  attach_store();
 
   double mr = 0.0;
   for (int i = 0; i < atom->nlocal; ++i) mr = std::max(mr, atom->radius[i]);
@@ -622,7 +632,9 @@ void PairBondGran::compute(int eflag, int vflag)
   double *radius = atom->radius, *rmass = atom->rmass;
   int *type = atom->type, *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const double dt = update->dt;
+  // Incremental springs advance only in real steps: the force evaluation of a
+  // run's setup (and of each run after read_restart) must not add a v*dt again.
+  const double dt = update->setupflag ? 0.0 : update->dt;
   stamp_ += 1.0;
 
   BondGran::Kinematics k;
@@ -738,7 +750,7 @@ void PairBondGran::compute(int eflag, int vflag)
         if (j < nlocal) store_->data[j][col] += 1.0;
         if (tag[i] < tag[j] && !store_->event_file.empty()) {  // recorded once, by the lower tag's owner
           const double ev[FixBondGranStore::EV_SIZE] = {
-              static_cast<double>(step), update->atime + (step - update->atimestep) * dt,
+              static_cast<double>(step), update->atime + (step - update->atimestep) * update->dt,
               x[a][0] + k.la * k.n[0], x[a][1] + k.la * k.n[1], x[a][2] + k.la * k.n[2],
               static_cast<double>(br.mode), static_cast<double>(tag[a]), static_cast<double>(tag[b]), br.B};
           store_->events.insert(store_->events.end(), ev, ev + FixBondGranStore::EV_SIZE);

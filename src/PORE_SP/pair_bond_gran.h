@@ -126,6 +126,7 @@ class PairBondGran : public Pair {
 
   void allocate();
   void create_bonds();
+  void attach_store();
   int find_bond(int i, double tag);
   int find_contact(int i, double tag);
   double *add_contact(int i, double tag);
