@@ -55,7 +55,9 @@ target_compile_options(poresp PRIVATE -Wall -Wno-unused-parameter)
 
 add_executable(liggghts-poresp src/driver/main.cpp)
 target_include_directories(liggghts-poresp PRIVATE ${GEN_DIR})
-target_link_libraries(liggghts-poresp PRIVATE poresp)
+target_link_libraries(liggghts-poresp PRIVATE poresp ${CMAKE_DL_LIBS})
+# export the driver's LAMMPS::post_create so that the library's calls reach it
+set_target_properties(liggghts-poresp PROPERTIES ENABLE_EXPORTS ON)
 
 option(PORESP_TESTS "Build the PORE_SP tests" ON)
 if(PORESP_TESTS)

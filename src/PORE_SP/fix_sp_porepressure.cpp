@@ -666,7 +666,8 @@ int FixSPPorePressure::pack_comm(int n, int *list, double *buf, int pbc_flag, in
   } else {
     for (int k = 0; k < n; ++k) buf[m++] = store_[list[k]][COL_P];
   }
-  return m;
+  // LIGGGHTS 3.8 (LAMMPS 2013) expects the number of values *per atom* here
+  return (comm_stage_ == STAGE_OMEGA_KAPPA) ? 2 : 1;
 }
 
 void FixSPPorePressure::unpack_comm(int n, int first, double *buf)

@@ -5,6 +5,7 @@
 // style creators into the host's style maps. The command line is the host's
 // (-in, -var, -echo, -log, -screen, ...), so an unmodified deck runs as on `liggghts`.
 
+#include <dlfcn.h>
 #include <mpi.h>
 #include <map>
 #include <string>
@@ -60,6 +61,21 @@ void register_poresp_styles(LAMMPS *lmp)
 }
 
 }  // namespace
+
+// The `clear` command destroys and re-creates Force and Modify, and with them the
+// style maps, then calls LAMMPS::post_create(). The driver defines that function
+// itself (the library calls it through the PLT, so this definition wins), runs the
+// library's own version found with dlsym(RTLD_NEXT) and registers the styles again.
+namespace LAMMPS_NS {
+void LAMMPS::post_create()
+{
+  typedef void (*PostCreateFn)(LAMMPS *);
+  static PostCreateFn host = reinterpret_cast<PostCreateFn>(
+      dlsym(RTLD_NEXT, "_ZN9LAMMPS_NS6LAMMPS11post_createEv"));
+  if (host) host(this);
+  if (force && modify) register_poresp_styles(this);
+}
+}  // namespace LAMMPS_NS
 
 int main(int argc, char **argv)
 {
