@@ -3,7 +3,8 @@
   fail                 : a peak, a post-peak drop below 80% of it, breaks in tension AND shear
   same <ref_dir>       : peak stress within 1% and breaks within 2% of the run in ref_dir
   restart <ref_dir>    : a run continued from a restart matches the uninterrupted run
-                         (peak 1%, breaks 2%, and the thermo rows it shares to 1e-6 before failure)
+                         (peak 1%, breaks 2%, and the thermo rows it shares to 1e-4 before the peak;
+                         the continuation runs on 2 ranks, the reference on 1)
   modulus              : prints E (written to modulus.txt) for check_scaling.py
 """
 import sys
@@ -19,11 +20,12 @@ def summary(log):
 
 
 def modulus(th):
-    """Secant-fit slope of stress vs grain strain before the first break, between 20%
-    and 80% of the stress reached then."""
-    pre = th["nten"] + th["nshr"] == 0
+    """Least-squares slope of stress vs grain strain while fewer than 1% of the bonds
+    have broken (a few break early where the platens seat), between 30% and 90% of
+    the stress reached by then (above the seating toe)."""
+    pre = th["nten"] + th["nshr"] < 0.01 * th["nbond"][0]
     smax = th["stress"][pre].max()
-    sel = pre & (th["stress"] > 0.2 * smax) & (th["stress"] < 0.8 * smax)
+    sel = pre & (th["stress"] > 0.3 * smax) & (th["stress"] < 0.9 * smax)
     assert sel.sum() >= 3, "too few elastic points"
     return np.polyfit(th["strain"][sel], th["stress"][sel], 1)[0]
 
@@ -48,8 +50,8 @@ elif mode in ("same", "restart"):
         for s in steps_before:
             a = th["stress"][th["Step"] == s][0]
             b = ref["stress"][ref["Step"] == s][0]
-            assert abs(a - b) <= 1e-6 * abs(b) + 1e-3, f"step {s}: {a} vs {b}"
-        print(f"{len(steps_before)} shared pre-peak rows agree to 1e-6")
+            assert abs(a - b) <= 1e-4 * abs(b) + 1e-3, f"step {s}: {a} vs {b}"
+        print(f"{len(steps_before)} shared pre-peak rows agree to 1e-4 (run on another rank count)")
 elif mode == "modulus":
     E = modulus(th)
     print(f"E = {E:.6g} Pa")
