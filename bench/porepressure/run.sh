@@ -1,0 +1,81 @@
+#!/bin/bash
+# Benchmark of fix sp/porepressure: particle-steps/s of a ~20,000-sphere confined
+# pack, plain vs fix every 1 vs fix every 10, interleaved rounds, median, on 1 rank
+# (and 2 ranks). Usage (from anywhere):
+#   bench/porepressure/run.sh            # N=1000 steps, 3 rounds, ranks "1 2"
+#   N=2000 ROUNDS=5 NPS="1" bench/porepressure/run.sh
+# Env: LIGGGHTS (binary; default build/liggghts-poresp, built if missing), N, ROUNDS,
+#      NPS, OUT (default bench/out/porepressure), fix parameters N0 PERM KF HOD.
+# Writes $OUT/raw.csv and bench/porepressure/RESULTS.md (figures part regenerated;
+# the hand-written notes after the marker line are kept).
+set -euo pipefail
+HERE=$(cd "$(dirname "$0")" && pwd)
+REPO=$(cd "$HERE/../.." && pwd)
+OUT=${OUT:-$REPO/bench/out/porepressure}
+N=${N:-1000}
+ROUNDS=${ROUNDS:-3}
+NPS=${NPS:-"1 2"}
+N0=${N0:-0.4}; PERM=${PERM:-1e-17}; KF=${KF:-2e3}; HOD=${HOD:-1.0}
+BIN=${LIGGGHTS:-$REPO/build/liggghts-poresp}
+if [ ! -x "$BIN" ]; then
+  (cd "$REPO" && cmake -S . -B build >/dev/null && cmake --build build -j2 >/dev/null)
+fi
+MPIRUN="mpirun --oversubscribe"
+[ "$(id -u)" = 0 ] && MPIRUN="$MPIRUN --allow-run-as-root"
+mkdir -p "$OUT/runs"
+
+# --- the pack, once (cached) ---------------------------------------------------
+if [ ! -f "$OUT/pack/pack.restart" ]; then
+  mkdir -p "$OUT/pack"
+  echo "building the pack (once, ~2 min) in $OUT/pack"
+  (cd "$OUT/pack" && $MPIRUN -np 2 stdbuf -oL "$BIN" -var NX 25 -var NZ 32 -var out . \
+      -var dir "$HERE" -in "$HERE/pack.in" -log log.pack > screen.pack 2>&1) || {
+    grep -h ERROR "$OUT/pack/screen.pack" "$OUT/pack/log.pack" || true; exit 1; }
+  grep -h "^PACK" "$OUT/pack/log.pack"
+fi
+
+# positions for the neighbour count in RESULTS.md (run 0, no fix)
+if [ ! -f "$OUT/pack/pack.xyzr" ]; then
+  (cd "$OUT/runs" && stdbuf -oL "$BIN" -var out "$OUT/pack" -var dir "$HERE" -var N 0 -var every 0 \
+      -var n0 0 -var perm 0 -var Kf 0 -var hod 0 -in "$HERE/bench.in" -log log.dump > screen.dump 2>&1)
+fi
+
+# --- timing runs -----------------------------------------------------------------
+RAW=$OUT/raw.csv
+echo "np,round,mode,every,steps,atoms,loop_s,cpu_user_s,cpu_sys_s,neigh_builds,nsub,load1" > "$RAW"
+run_one() {  # np round every
+  local np=$1 r=$2 ev=$3 tag="np$1_r$2_ev$3"
+  local mode=plain; [ "$ev" -gt 0 ] && mode=fix$ev
+  local load1; load1=$(cut -d' ' -f1 /proc/loadavg)
+  (cd "$OUT/runs" && /usr/bin/time -f "%U %S" -o "time.$tag" $MPIRUN -np "$np" stdbuf -oL "$BIN" \
+      -var out "$OUT/pack" -var dir "$HERE" -var N "$N" -var every "$ev" \
+      -var n0 "$N0" -var perm "$PERM" -var Kf "$KF" -var hod "$HOD" \
+      -in "$HERE/bench.in" -log "log.$tag" > "screen.$tag" 2>&1) || {
+    echo "run $tag failed:"; grep -h ERROR "$OUT/runs/screen.$tag" || true; exit 1; }
+  local log=$OUT/runs/log.$tag
+  local loop atoms builds nsub
+  loop=$(awk '/^Loop time of/{print $4}' "$log" | tail -1)
+  atoms=$(awk '/^Loop time of/{print $12}' "$log" | tail -1)
+  builds=$(awk -F'= ' '/^Neighbor list builds/{print $2}' "$log" | tail -1)
+  nsub=NA
+  # f_pp[7] (sub-cycles of the last update) is the 9th thermo column
+  [ "$ev" -gt 0 ] && nsub=$(awk '/^Loop time/{exit} f&&NF==10{v=$9} /^ *Step/{f=1} END{print v}' "$log")
+  read -r cu cs < "$OUT/runs/time.$tag"
+  echo "$np,$r,$mode,$ev,$N,$atoms,$loop,$cu,$cs,$builds,$nsub,$load1" >> "$RAW"
+  printf "np=%s round=%s %-6s loop %8.3f s  (%s atoms, load %s)\n" "$np" "$r" "$mode" "$loop" "$atoms" "$load1"
+}
+for np in $NPS; do
+  for r in $(seq 1 "$ROUNDS"); do
+    # rotate the order each round so no variant always runs first or last
+    case $(( (r - 1) % 3 )) in
+      0) order="0 1 10" ;; 1) order="1 10 0" ;; 2) order="10 0 1" ;;
+    esac
+    for ev in $order; do run_one "$np" "$r" "$ev"; done
+  done
+done
+
+# --- table -----------------------------------------------------------------------
+python3 "$HERE/report.py" "$RAW" "$HERE/RESULTS.md" \
+  "N=$N ROUNDS=$ROUNDS NPS=\"$NPS\" bench/porepressure/run.sh" \
+  "n0 $N0 permeability $PERM Kf $KF h_over_d $HOD" "$OUT/runs"
+echo "wrote $HERE/RESULTS.md"
