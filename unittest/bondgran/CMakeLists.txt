@@ -39,17 +39,17 @@ poresp_deck_test(NAME bondgran_ucs_restart DECK ucs.in NP 2 CHECK check_ucs.py F
                  VARS cont=1 rin=${CASES}/bondgran_ucs_half/ucs.restart
                  CHECK_ARGS restart ${CASES}/bondgran_ucs_np1 TIMEOUT 300)
 set_tests_properties(bondgran_ucs_restart PROPERTIES DEPENDS bondgran_ucs_half)
-# E: linear in Eb and size-independent (elastic part only)
-poresp_deck_test(NAME bondgran_E_base DECK ucs.in NP 1 CHECK check_ucs.py FILES ${UCS_FILES}
-                 VARS nsteps=6000 nthermo=100 CHECK_ARGS modulus TIMEOUT 300)
-poresp_deck_test(NAME bondgran_E_double DECK ucs.in NP 1 CHECK check_ucs.py FILES ${UCS_FILES}
-                 VARS nsteps=6000 nthermo=100 Eb=40e9 CHECK_ARGS modulus TIMEOUT 300)
-poresp_deck_test(NAME bondgran_E_fine DECK ucs.in NP 2 CHECK check_ucs.py FILES ${UCS_FILES}
-                 VARS nsteps=6000 nthermo=100 data=ucs_fine.data spec=ucs_fine_spec.in CHECK_ARGS modulus TIMEOUT 300)
+# E: linear in Eb and size-independent. Quasi-static: E = (s2 - s1)/(eps2 - eps1) between two
+# stress-servo equilibria, strain on the grains, no bond broken (modulus.in, check_modulus.py).
+# (The earlier fit of the dynamic UCS curve gave 1.42 and 1.45: seating toe, stress oscillations
+# and bonds breaking under the platen point loads inside its window; see doc/pair_bond_gran.md.)
+set(MOD_FILES modulus.in ucs.data ucs_spec.in ucs_fine.data ucs_fine_spec.in)
+poresp_deck_test(NAME bondgran_E_base DECK modulus.in NP 1 CHECK check_modulus.py FILES ${MOD_FILES}
+                 TIMEOUT 300)
+poresp_deck_test(NAME bondgran_E_double DECK modulus.in NP 1 CHECK check_modulus.py FILES ${MOD_FILES}
+                 VARS Eb=40e9 TIMEOUT 300)
+poresp_deck_test(NAME bondgran_E_fine DECK modulus.in NP 2 CHECK check_modulus.py FILES ${MOD_FILES}
+                 VARS data=ucs_fine.data spec=ucs_fine_spec.in TIMEOUT 300)
 add_test(NAME bondgran_E_scaling COMMAND ${PORESP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_scaling.py
          ${CASES}/bondgran_E_base ${CASES}/bondgran_E_double ${CASES}/bondgran_E_fine)
 set_tests_properties(bondgran_E_scaling PROPERTIES DEPENDS "bondgran_E_base;bondgran_E_double;bondgran_E_fine")
-# KNOWN FAILURE (issue 3, open): measured E(2 Eb)/E(Eb) = 1.42 and E(fine)/E(coarse) = 1.45
-# on these lattice specimens; the fit window / platen seating is suspect, not yet resolved.
-# Disabled so the suite stays usable; ctest lists it as "Not Run (Disabled)".
-set_tests_properties(bondgran_E_scaling PROPERTIES DISABLED TRUE)
