@@ -232,8 +232,9 @@ struct BondResult {
 // Advance one bond by one step (PC04 eq. 2-4): the normal force follows the
 // total stretch (equal to the increments for a straight bond, and free of drift),
 // shear force, twisting and bending moments are incremental in the rotating frame.
+// energy = false skips the elastic energy (out.energy = 0): only needed for compute pe.
 inline void bond_update(const Kinematics &k, const BondGeom &g, const BondParams &p, double meff,
-                        double dt, BondState &s, BondResult &out)
+                        double dt, BondState &s, BondResult &out, bool energy = true)
 {
   const double stretch = k.d - s.L0;          // > 0 in tension
   const double fn_el = -g.kn * g.A * stretch;  // along n, on b
@@ -275,6 +276,10 @@ inline void bond_update(const Kinematics &k, const BondGeom &g, const BondParams
   } else {
     out.B = Bs;
     out.mode = BROKEN_SHEAR;
+  }
+  if (!energy) {
+    out.energy = 0.0;
+    return;
   }
   out.energy = 0.5 * fn_el * fn_el / (g.kn * g.A) + 0.5 * Fs_mag * Fs_mag / (g.ks * g.A) +
                0.5 * s.Mt * s.Mt / (g.ks * g.J) + 0.5 * Mb_mag * Mb_mag / (g.kn * g.I);

@@ -637,6 +637,8 @@ void PairBondGran::compute(int eflag, int vflag)
   const double dt = update->setupflag ? 0.0 : update->dt;
   stamp_ += 1.0;
 
+  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
+  const bool want_energy = eflag_global || eflag_atom;
   BondGran::Kinematics k;
   double Ta[3], Tb[3];
   const double zero3[3] = {0.0, 0.0, 0.0};
@@ -651,14 +653,12 @@ void PairBondGran::compute(int eflag, int vflag)
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
+      // not touching: the tangential spring is forgotten (by the stamp sweep after this
+      // loop, which drops every contact not seen in this call; no look-up here, since
+      // most listed pairs of a bonded sample are gaps and the store rows are cold)
+      if (rsq >= radsum * radsum) continue;
       const int ki = find_contact(i, tag[j]);
       const int kj = (j < nlocal) ? find_contact(j, tag[i]) : -1;
-      if (rsq >= radsum * radsum) {
-        // not touching: the tangential spring is forgotten
-        if (ki >= 0) remove_contact(i, ki);
-        if (kj >= 0) remove_contact(j, kj);
-        continue;
-      }
       double *ci = (ki >= 0) ? store_->contact(i, ki) : add_contact(i, tag[j]);
       double *cj = NULL;
       if (j < nlocal) cj = (kj >= 0) ? store_->contact(j, kj) : add_contact(j, tag[i]);
@@ -714,7 +714,8 @@ void PairBondGran::compute(int eflag, int vflag)
                  "raise the ghost cutoff ('communicate single cutoff ...')", jtag, tag[i]);
         error->one(FLERR, msg);
       }
-      const int j = domain->closest_image(i, jm);
+      // closest image only matters with periodic axes (it walks the sametag chain)
+      const int j = periodic ? domain->closest_image(i, jm) : jm;
       // an owned pair is computed once, from its lower tag
       if (j < nlocal && tag[i] > tag[j]) {
         ++kk;
@@ -741,7 +742,7 @@ void PairBondGran::compute(int eflag, int vflag)
       s.Mt = bi[B_MT];
       const double meff = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
       BondGran::BondResult br;
-      BondGran::bond_update(k, g, co.bond, meff, dt, s, br);
+      BondGran::bond_update(k, g, co.bond, meff, dt, s, br, want_energy);
 
       if (br.B >= 1.0) {
         // broken: no force from this step on; the pair carries on as a contact
