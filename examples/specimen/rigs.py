@@ -1,0 +1,98 @@
+#!/usr/bin/env python3
+"""Shared analysis of the bond/gran rig examples (examples/ucs, triaxial, brazilian).
+
+Reads the thermo blocks of a LIGGGHTS log; computes strains from the grain gauges written by the
+decks (compression positive): axial eps_a = 1 - h/h0, lateral eps_l = 1 - w/w0 (negative when the
+specimen widens), volumetric eps_v = eps_a + 2 eps_l; and the derived constants:
+  E      tangent Young's modulus at 50% of the peak (ISRM): slope of stress vs eps_a fitted on the
+         pre-peak branch between 40% and 60% of the peak (deviatoric stress for triaxial)
+  nu     -d eps_l / d eps_a over the same window
+  peak   largest (deviatoric) stress, and eps_a at the peak
+Needs /usr/bin/python3 with numpy and matplotlib (Debian: python3-matplotlib)."""
+import numpy as np
+
+
+def thermo(path="log.lammps"):
+    cols, rows = None, []
+    lines = open(path, errors="replace").read().splitlines()
+    i = 0
+    while i < len(lines):
+        ln = lines[i].split()
+        if ln and ln[0] == "Step":
+            hdr = ln
+            cols = cols or hdr
+            i += 1
+            while i < len(lines):
+                p = lines[i].split()
+                try:
+                    vals = [float(v) for v in p]
+                except ValueError:
+                    break
+                if not p or len(vals) != len(hdr):
+                    break
+                if hdr == cols:
+                    rows.append(vals)
+                i += 1
+        i += 1
+    if cols is None:
+        raise SystemExit(f"no thermo output in {path}")
+    a = np.array(rows)
+    # a run boundary repeats its last step: keep the first of equal steps
+    _, keep = np.unique(a[:, 0], return_index=True)
+    a = a[np.sort(keep)]
+    return {c: a[:, k] for k, c in enumerate(cols)}
+
+
+def until_failure(th, key="stress", frac=0.3):
+    """The rows up to where the stress, after its peak, first falls below frac x peak: beyond
+    that the specimen is in pieces and the grain gauges no longer mean strain."""
+    s = th[key]
+    k = int(np.argmax(s))
+    after = np.nonzero(s[k:] < frac * s[k])[0]
+    n = k + after[0] + 1 if len(after) else len(s)
+    return {c: v[:n] for c, v in th.items()}
+
+
+def strains(th, k0=0):
+    """eps_a, eps_l, eps_v relative to row k0 (the start of axial loading)."""
+    ea = 1.0 - th["hgt"] / th["hgt"][k0]
+    el = 0.5 * ((1.0 - th["wx"] / th["wx"][k0]) + (1.0 - th["wy"] / th["wy"][k0]))
+    return ea, el, ea + 2.0 * el
+
+
+def constants(s, ea, el):
+    k = int(np.argmax(s))
+    peak = s[k]
+    pre = np.arange(len(s)) <= k
+    sel = pre & (s >= 0.4 * peak) & (s <= 0.6 * peak)
+    if sel.sum() < 3:
+        raise SystemExit("too few points between 40% and 60% of the peak: lower nthermo")
+    E = np.polyfit(ea[sel], s[sel], 1)[0]
+    nu = -np.polyfit(ea[sel], el[sel], 1)[0]
+    return dict(E=E, nu=nu, peak=peak, eps_peak=ea[k], kpeak=k, window=sel)
+
+
+def plot(png, title, s, ea, el, ev, c, ylabel="axial stress [MPa]", extra=None):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 5))
+    ax.plot(ea * 1e3, s / 1e6, "k-", label="axial $\\varepsilon_a$")
+    ax.plot(el * 1e3, s / 1e6, "b-", label="lateral $\\varepsilon_l$")
+    ax.plot(ev * 1e3, s / 1e6, "g--", label="volumetric $\\varepsilon_v$")
+    w = c["window"]
+    ax.plot(ea[w] * 1e3, s[w] / 1e6, "r.", label="E, $\\nu$ window (40-60% of peak)")
+    ax.axhline(c["peak"] / 1e6, color="0.6", lw=0.8)
+    ax.set_xlabel("strain [10$^{-3}$] (compression > 0)")
+    ax.set_ylabel(ylabel)
+    txt = (f"E = {c['E'] / 1e9:.2f} GPa\n$\\nu$ = {c['nu']:.3f}\npeak = {c['peak'] / 1e6:.2f} MPa\n"
+           f"$\\varepsilon_a$ at peak = {c['eps_peak'] * 1e3:.3f}e-3")
+    if extra:
+        txt += "\n" + extra
+    ax.text(0.02, 0.97, txt, transform=ax.transAxes, va="top", fontsize=9,
+            bbox=dict(fc="white", ec="0.7"))
+    ax.set_title(title)
+    ax.legend(loc="center right", fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
