@@ -43,8 +43,8 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-enum { STAGE_OMEGA_KAPPA = 0, STAGE_P = 1 };
-const int NSTATS = 9;
+enum { STAGE_OMEGA_KAPPA = 0, STAGE_P = 1, STAGE_DISP = 2 };
+const int NSTATS = 10;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -57,11 +57,12 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       Kf_(2.2e9), mu_(1.0e-3), k0_(-1.0), alpha_(1.0),
       Ks_(std::numeric_limits<double>::infinity()), kozeny_(0),
       p_ref_(0.0), p_cav_(-std::numeric_limits<double>::infinity()),
-      p_init_value_(0.0), symmetric_gradient_(1), nevery_(1), substep_safety_(0.9),
+      p_init_value_(0.0), symmetric_gradient_(1), strain_divergence_(1), surface_auto_(1),
+      surface_scale_(1.0), nevery_(1), substep_safety_(0.9), max_substeps_(1.0e4),
       h_(0.0), eta2_(0.0), dim_(3), h_fixed_(false),
       store_(NULL), last_update_(-1), forces_valid_(false), list_lastcall_(-1),
       list_valid_(false), comm_stage_(STAGE_P), last_nsub_(0), last_dt_limit_(0.0),
-      stats_step_(-1), nan_warned_(0)
+      stats_step_(-1), last_surface_scale_(1.0), nan_warned_(0)
 {
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Fix sp/porepressure requires an atom style with per-particle "
@@ -180,6 +181,21 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       else if (strcmp(arg[iarg + 1], "difference") == 0) symmetric_gradient_ = 0;
       else error->all(FLERR, "Fix sp/porepressure: gradient must be symmetric or difference");
       iarg += 2;
+    } else if (strcmp(kw, "strain") == 0) {
+      need(1);
+      if (strcmp(arg[iarg + 1], "divergence") == 0) strain_divergence_ = 1;
+      else if (strcmp(arg[iarg + 1], "solid_fraction") == 0) strain_divergence_ = 0;
+      else error->all(FLERR, "Fix sp/porepressure: strain must be divergence or solid_fraction");
+      iarg += 2;
+    } else if (strcmp(kw, "surface_scale") == 0) {
+      need(1);
+      if (strcmp(arg[iarg + 1], "auto") == 0) surface_auto_ = 1;
+      else {
+        surface_auto_ = 0;
+        surface_scale_ = number(kw, arg[iarg + 1]);
+        if (surface_scale_ < 0.0) error->all(FLERR, "Fix sp/porepressure: surface_scale must be auto or >= 0");
+      }
+      iarg += 2;
     } else {
       char msg[256];
       snprintf(msg, sizeof(msg), "Fix sp/porepressure: unknown keyword '%s'", kw);
@@ -207,7 +223,7 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
   size_vector = NSTATS;
   global_freq = 1;
   extvector = 0;
-  comm_forward = 2;
+  comm_forward = 3;
 
   grow_arrays(atom->nmax);
   atom->add_callback(0);
@@ -415,18 +431,7 @@ void FixSPPorePressure::update_pressure()
   refresh_geometry(false);
   initialize_new_atoms();
 
-  double **s = store_;
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
-  // 2. volumetric source: d(eps_v) = -(ln S - ln S_prev), dilation positive
-  for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
-    const double lnS = std::log(s[i][COL_S]);
-    const double deps = -(lnS - s[i][COL_LNS]);
-    s[i][COL_LNS] = lnS;
-    s[i][COL_EPSDOT] = (dtc > 0.0) ? deps / dtc : 0.0;
-    s[i][COL_P] -= alpha_ * deps / ss_[i];
-  }
+  volumetric_strain(dtc);
   enforce_pressure_bounds();
   // 3.-4. diffusion, with drained particles and the cavitation clamp each sub-step
   diffuse(dtc);
@@ -435,6 +440,52 @@ void FixSPPorePressure::update_pressure()
   compute_forces();
   check_finite();
   last_update_ = update->ntimestep;
+}
+
+// 2. Volumetric strain increment over the interval, porosity and volumetric source
+// dp = -(alpha / S_s) d(eps_v). Two measures (keyword strain):
+//  divergence (default): d(eps_v) = corrected divergence of the displacement since the
+//    last update, exact for any affine deformation also at walls and free surfaces,
+//    where the truncated kernel makes -d ln S miss part of the volume change;
+//    porosity then follows D(ln(1-n)) = -d(eps_v), integrated exactly;
+//  solid_fraction: d(eps_v) = -(ln S - ln S_prev), n from 1 - n = (1 - n0) S/S0.
+void FixSPPorePressure::volumetric_strain(double dtc)
+{
+  double **s = store_;
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **x = atom->x;
+  if (strain_divergence_) {
+    for (int i = 0; i < nlocal; ++i) {
+      if (!(mask[i] & groupbit)) continue;
+      double xu[3];
+      domain->unmap(x[i], atom->image[i], xu);
+      for (int d = 0; d < 3; ++d) {
+        s[i][COL_DX + d] = xu[d] - s[i][COL_XPX + d];
+        s[i][COL_XPX + d] = xu[d];
+      }
+    }
+    forward(STAGE_DISP);
+  }
+  const PoreSP::Field omega = column(COL_OMEGA);
+  auto disp = [s](int j, int d) { return s[j][COL_DX + d]; };
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double lnS = std::log(s[i][COL_S]);
+    double deps;
+    if (strain_divergence_) {
+      double Lc[3][3];
+      PoreSP::correction_matrix(pairs_, i, x, omega, dim_, Lc);
+      deps = PoreSP::divergence(pairs_, i, x, omega, disp, dim_, Lc);
+      const double n = 1.0 - (1.0 - s[i][COL_N]) * std::exp(-deps);
+      s[i][COL_N] = std::min(std::max(n, n_min_), n_max_);
+    } else {
+      deps = -(lnS - s[i][COL_LNS]);
+    }
+    s[i][COL_LNS] = lnS;
+    s[i][COL_EPSDOT] = (dtc > 0.0) ? deps / dtc : 0.0;
+    s[i][COL_P] -= alpha_ * deps / ss_[i];
+  }
 }
 
 // Rebuild the pair list if the host rebuilt its lists (ghost indices change), then
@@ -471,7 +522,8 @@ void FixSPPorePressure::refresh_geometry(bool force_rebuild)
     s[i][COL_OMEGA] = vol_[i] / S;
     if (s[i][COL_S0] > 0.0) {
       int clamped;
-      const double n = PoreSP::porosity(n0_, S, s[i][COL_S0], n_min_, n_max_, &clamped);
+      const double n = strain_divergence_ ? s[i][COL_N]
+                                          : PoreSP::porosity(n0_, S, s[i][COL_S0], n_min_, n_max_, &clamped);
       s[i][COL_N] = n;
       s[i][COL_KAPPA] = (kozeny_ ? PoreSP::kozeny_carman(k0_, n0_, n) : k0_) / mu_;
       ss_[i] = PoreSP::storage(n, Kf_, alpha_, Ks_);
@@ -513,6 +565,12 @@ void FixSPPorePressure::initialize_new_atoms()
     s[i][COL_P] = pinit.empty() ? p_init_value_ : pinit[i];
     s[i][COL_N] = n0_;
     s[i][COL_KAPPA] = k0_ / mu_;
+    double xu[3];
+    domain->unmap(atom->x[i], atom->image[i], xu);
+    for (int d = 0; d < 3; ++d) {
+      s[i][COL_XPX + d] = xu[d];
+      s[i][COL_DX + d] = 0.0;
+    }
     ss_[i] = PoreSP::storage(n0_, Kf_, alpha_, Ks_);
   }
   enforce_pressure_bounds();
@@ -555,9 +613,14 @@ void FixSPPorePressure::diffuse(double dt_total)
   const int np = static_cast<int>(pairs_.size());
   std::vector<double> coef(np);  // Omega_j kappa_ij lap_ij / S_s,i
   const PoreSP::Field omega = column(COL_OMEGA), kappa = column(COL_KAPPA), pf = column(COL_P);
+  // drained particles are held: they need no row (and must not set the step limit)
+  int heldbits = 0;
+  for (size_t k = 0; k < drained_.size(); ++k) heldbits |= drained_[k].bit;
+  free_.assign(nlocal, 0);
+  for (int i = 0; i < nlocal; ++i) free_[i] = (mask[i] & groupbit) && !(mask[i] & heldbits);
   double diag_max = 0.0;
   for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
+    if (!free_[i]) continue;
     const double diag = PoreSP::diffusion_row(pairs_, i, omega, kappa, ss_[i], eta2_, coef.data());
     diag_max = std::max(diag_max, diag);
   }
@@ -565,7 +628,22 @@ void FixSPPorePressure::diffuse(double dt_total)
   MPI_Allreduce(&diag_max, &diag_all, 1, MPI_DOUBLE, MPI_MAX, world);
   last_dt_limit_ = (diag_all > 0.0) ? 1.0 / diag_all : std::numeric_limits<double>::infinity();
   if (dt_total <= 0.0 || diag_all <= 0.0) { last_nsub_ = 0; return; }
-  int nsub = static_cast<int>(std::ceil(dt_total / (substep_safety_ * last_dt_limit_)));
+  if (!std::isfinite(diag_all)) {
+    check_finite();
+    error->all(FLERR, "Fix sp/porepressure: non-finite diffusion coefficients (porosity, Omega or "
+                      "permeability out of range)");
+  }
+  const double want = std::ceil(dt_total / (substep_safety_ * last_dt_limit_));
+  if (want > max_substeps_) {
+    char msg[512];
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: diffusion needs %g sub-cycles per update (explicit limit %g s, "
+             "interval %g s); lower the permeability (or scale time, see the doc) or use a "
+             "smaller 'every'",
+             want, last_dt_limit_, dt_total);
+    error->all(FLERR, msg);
+  }
+  int nsub = static_cast<int>(want);
   if (nsub < 1) nsub = 1;
   last_nsub_ = nsub;
   const double dts = dt_total / nsub;
@@ -575,12 +653,12 @@ void FixSPPorePressure::diffuse(double dt_total)
     forward(STAGE_P);
     for (int i = 0; i < nlocal; ++i) {
       lap_[i] = 0.0;
-      if (!(mask[i] & groupbit)) continue;
+      if (!free_[i]) continue;
       const double acc = PoreSP::apply_row(pairs_, i, coef.data(), pf);
       lap_[i] = acc;
     }
     for (int i = 0; i < nlocal; ++i)
-      if (mask[i] & groupbit) s[i][COL_P] += dts * lap_[i];
+      if (free_[i]) s[i][COL_P] += dts * lap_[i];
     enforce_pressure_bounds();
   }
 }
@@ -590,6 +668,17 @@ void FixSPPorePressure::diffuse(double dt_total)
 // which is grad p in the interior and adds the traction (p_i - p_ref) n dA at free
 // surfaces and walls; pairwise antisymmetric, so the fluid adds no net force for a
 // uniform pressure. Difference form: (p_j - p_i) instead (no surface traction).
+//
+// Surface normalisation (surface_scale auto): the symmetric form splits exactly into
+// an interior gradient term and the traction (p_i - p_ref) a_i (sp_operators.h). On a
+// discrete pack the surface vectors a_i do not add up to the true boundary area (by
+// -25% on the test packs, +4% on a lattice), because the truncated kernel sums weight
+// the outer layer by its position, not by the surface. A closed body obeys
+// sum over its surface of x (x) n dA = V I, so the traction part is scaled by
+//   c = m V_body / sum_i sum_{bounded a} x_ia a_ia,   V_body = sum_i V_i / S_bulk,
+// m the number of non-periodic axes (periodic axes have no surface),
+// S_bulk the mean solid fraction of particles with no surface vector (interior).
+// sum_i a_i = 0 exactly, so c keeps the net force of a uniform pressure zero.
 void FixSPPorePressure::compute_forces()
 {
   const int nlocal = atom->nlocal;
@@ -597,16 +686,59 @@ void FixSPPorePressure::compute_forces()
   double **x = atom->x;
   double **s = store_;
   const PoreSP::Field omega = column(COL_OMEGA), pf = column(COL_P);
+  std::vector<double> surf(symmetric_gradient_ ? 3 * nlocal : 0);
+  // sums: 0 x.a, 1 interior S, 2 interior count, 3 solid volume, 4 max S
+  double loc[4] = {0.0, 0.0, 0.0, 0.0};
+  double smax = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     s[i][COL_FX] = s[i][COL_FY] = s[i][COL_FZ] = 0.0;
     if (!(mask[i] & groupbit)) continue;
     double G[3];
-    PoreSP::gradient(pairs_, i, x, omega, pf, p_ref_, symmetric_gradient_ != 0, G);
+    // interior gradient: difference form
+    PoreSP::gradient(pairs_, i, x, omega, pf, p_ref_, false, G);
     const double om = s[i][COL_OMEGA];
     s[i][COL_FX] = -om * G[0];
     s[i][COL_FY] = -om * G[1];
-    s[i][COL_FZ] = (dim_ == 3) ? -om * G[2] : 0.0;
+    s[i][COL_FZ] = -om * G[2];
+    if (!symmetric_gradient_) continue;
+    double a[3];
+    PoreSP::surface_vector(pairs_, i, x, omega, a);
+    double xu[3];
+    domain->unmap(x[i], atom->image[i], xu);
+    for (int d = 0; d < 3; ++d) surf[3 * i + d] = a[d];
+    // only non-periodic axes have a surface: the identity holds per bounded axis
+    for (int d = 0; d < dim_; ++d)
+      if (!domain->periodicity[d]) loc[0] += xu[d] * a[d];
+    const double amag = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    const double ascale = std::pow(om, (dim_ - 1.0) / dim_);
+    if (amag < 0.05 * ascale) { loc[1] += s[i][COL_S]; loc[2] += 1.0; }
+    loc[3] += vol_[i];
+    smax = std::max(smax, s[i][COL_S]);
   }
+  if (symmetric_gradient_) {
+    double glob[4], gsmax;
+    MPI_Allreduce(loc, glob, 4, MPI_DOUBLE, MPI_SUM, world);
+    MPI_Allreduce(&smax, &gsmax, 1, MPI_DOUBLE, MPI_MAX, world);
+    double c = 1.0;
+    if (surface_auto_) {
+      const double Sbulk = (glob[2] > 0.0) ? glob[1] / glob[2] : gsmax;
+      int nbounded = 0;
+      for (int d = 0; d < dim_; ++d) nbounded += domain->periodicity[d] ? 0 : 1;
+      if (glob[0] > 0.0 && Sbulk > 0.0 && nbounded > 0) c = nbounded * (glob[3] / Sbulk) / glob[0];
+    } else {
+      c = surface_scale_;
+    }
+    last_surface_scale_ = c;
+    for (int i = 0; i < nlocal; ++i) {
+      if (!(mask[i] & groupbit)) continue;
+      const double dp = c * (s[i][COL_P] - p_ref_);
+      s[i][COL_FX] += dp * surf[3 * i];
+      s[i][COL_FY] += dp * surf[3 * i + 1];
+      s[i][COL_FZ] += dp * surf[3 * i + 2];
+    }
+  }
+  if (dim_ == 2)
+    for (int i = 0; i < nlocal; ++i) s[i][COL_FZ] = 0.0;
 }
 
 // Strided view of one column; memory->grow allocates the rows contiguously.
@@ -663,11 +795,18 @@ int FixSPPorePressure::pack_comm(int n, int *list, double *buf, int pbc_flag, in
       buf[m++] = store_[list[k]][COL_OMEGA];
       buf[m++] = store_[list[k]][COL_KAPPA];
     }
+  } else if (comm_stage_ == STAGE_DISP) {
+    // displacements are differences of positions: no periodic shift
+    for (int k = 0; k < n; ++k) {
+      buf[m++] = store_[list[k]][COL_DX];
+      buf[m++] = store_[list[k]][COL_DY];
+      buf[m++] = store_[list[k]][COL_DZ];
+    }
   } else {
     for (int k = 0; k < n; ++k) buf[m++] = store_[list[k]][COL_P];
   }
   // LIGGGHTS 3.8 (LAMMPS 2013) expects the number of values *per atom* here
-  return (comm_stage_ == STAGE_OMEGA_KAPPA) ? 2 : 1;
+  return (comm_stage_ == STAGE_OMEGA_KAPPA) ? 2 : (comm_stage_ == STAGE_DISP ? 3 : 1);
 }
 
 void FixSPPorePressure::unpack_comm(int n, int first, double *buf)
@@ -678,6 +817,12 @@ void FixSPPorePressure::unpack_comm(int n, int first, double *buf)
       store_[i][COL_OMEGA] = buf[m++];
       store_[i][COL_KAPPA] = buf[m++];
     }
+  } else if (comm_stage_ == STAGE_DISP) {
+    for (int i = first; i < first + n; ++i) {
+      store_[i][COL_DX] = buf[m++];
+      store_[i][COL_DY] = buf[m++];
+      store_[i][COL_DZ] = buf[m++];
+    }
   } else {
     for (int i = first; i < first + n; ++i) store_[i][COL_P] = buf[m++];
   }
@@ -686,7 +831,8 @@ void FixSPPorePressure::unpack_comm(int n, int first, double *buf)
 /* ---------------------------------------------------------------------- */
 // Thermo: 1 mean p, 2 min p, 3 max p, 4 particles at the cavitation clamp,
 // 5 particles at the porosity clamp, 6 mean porosity, 7 sub-cycles of the last
-// update, 8 explicit diffusion limit [s], 9 stored fluid volume sum Omega S_s (p - p_ref).
+// update, 8 explicit diffusion limit [s], 9 stored fluid volume sum Omega S_s (p - p_ref),
+// 10 surface traction scale c (compute_forces).
 
 void FixSPPorePressure::compute_stats()
 {
@@ -703,7 +849,7 @@ void FixSPPorePressure::compute_stats()
     mx = std::max(mx, p);
     if (std::isfinite(p_cav_) && p <= p_cav_) sum[2] += 1.0;
     if (s[i][COL_S0] > 0.0) {
-      double nraw = 1.0 - (1.0 - n0_) * s[i][COL_S] / s[i][COL_S0];
+      const double nraw = strain_divergence_ ? s[i][COL_N] : 1.0 - (1.0 - n0_) * s[i][COL_S] / s[i][COL_S0];
       if (nraw <= n_min_ || nraw >= n_max_) sum[3] += 1.0;
     }
     sum[4] += s[i][COL_N];
@@ -728,6 +874,7 @@ void FixSPPorePressure::compute_stats()
   stats_[6] = last_nsub_;
   stats_[7] = std::isfinite(last_dt_limit_) ? last_dt_limit_ : 0.0;
   stats_[8] = vglob;
+  stats_[9] = last_surface_scale_;
   stats_step_ = update->ntimestep;
 }
 

@@ -37,6 +37,8 @@ class FixSPPorePressure : public Fix {
     COL_S0,          // reference solid fraction [-]; 0 = not yet initialised
     COL_KAPPA,       // mobility k/mu [m^2/(Pa s)]
     COL_LNS,         // ln S at the last pressure update (internal, restart)
+    COL_XPX, COL_XPY, COL_XPZ,  // unwrapped position at the last update (internal)
+    COL_DX, COL_DY, COL_DZ,     // displacement over the last interval [m]
     NCOL
   };
 
@@ -78,8 +80,12 @@ class FixSPPorePressure : public Fix {
   double p_init_value_;
   std::string p_init_var_;       // atom- or equal-style variable name (empty: value)
   int symmetric_gradient_;
+  int strain_divergence_;        // 1: corrected div of displacement, 0: -d ln S
+  int surface_auto_;             // 1: surface traction normalised (see compute_forces)
+  double surface_scale_;         // fixed scale when !surface_auto_
   int nevery_;
   double substep_safety_;
+  double max_substeps_;
   struct Drained { std::string group; int bit; double value; std::string var; };
   std::vector<Drained> drained_;
 
@@ -100,12 +106,14 @@ class FixSPPorePressure : public Fix {
   std::vector<int> active_;
   std::vector<double> vol_;      // solid volume of owned + ghost
   std::vector<double> ss_;       // storage coefficient of owned
-  std::vector<double> lap_;      // Laplacian sums of owned (scratch)
+  std::vector<double> lap_;
+  std::vector<int> free_;        // owned, in group, not drained (scratch)      // Laplacian sums of owned (scratch)
   int comm_stage_;               // what pack_comm sends
   int last_nsub_;
   double last_dt_limit_;
   bigint stats_step_;
-  double stats_[9];
+  double stats_[10];
+  double last_surface_scale_;
   int nan_warned_;
 
   // ---- helpers ----
@@ -122,6 +130,7 @@ class FixSPPorePressure : public Fix {
   void forward(int stage);
   void check_finite();
   void update_pressure();
+  void volumetric_strain(double dtc);
   void compute_stats();
   double drained_value(const Drained &d);
   void stability_report();

@@ -6,6 +6,7 @@
 #ifndef PORESP_SP_OPERATORS_H
 #define PORESP_SP_OPERATORS_H
 
+#include <cmath>
 #include <cstddef>
 
 #include "sp_pairlist.h"
@@ -71,6 +72,106 @@ inline void gradient(const PairList &L, int i, const X &x, Field omega, Field p,
     G[1] += a * (x[i][1] - x[j][1]);
     G[2] += a * (x[i][2] - x[j][2]);
   }
+}
+
+
+// Kernel-gradient correction (Bonet & Lok 1999): M_i = sum_j Omega_j (x_j - x_i) (x) grad_i W_ij,
+// L_i = M_i^-1, so that L_i sum_j Omega_j (f_j - f_i) grad_i W_ij is the exact gradient of any
+// linear f, also where the kernel is truncated (free surfaces, walls). With
+// grad_i W_ij = g r_ij, M_i = -sum_j Omega_j g r (x) r (symmetric, positive definite).
+// Returns false (and the isotropic normalisation d / tr M) when M_i is ill-conditioned,
+// e.g. for a particle with fewer than dim + 1 neighbours.
+template <class X>
+inline bool correction_matrix(const PairList &L, int i, const X &x, Field omega, int dim, double Lc[3][3])
+{
+  double M[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  for (int m = L.first[i]; m < L.first[i + 1]; ++m) {
+    const int j = L.j[m];
+    const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+    const double a = -omega[j] * L.g[m];
+    for (int p = 0; p < dim; ++p)
+      for (int q = 0; q < dim; ++q) M[p][q] += a * r[p] * r[q];
+  }
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 3; ++q) Lc[p][q] = 0.0;
+  double tr = 0.0;
+  for (int p = 0; p < dim; ++p) tr += M[p][p];
+  if (!(tr > 0.0)) return false;
+  const double t = tr / dim;
+  double det;
+  if (dim == 3) {
+    det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+          M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+  } else {
+    det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
+  }
+  // ill-conditioned: the smallest eigenvalue is far below the mean one
+  if (det < 1.0e-3 * std::pow(t, dim)) {
+    for (int p = 0; p < dim; ++p) Lc[p][p] = 1.0 / t;
+    return false;
+  }
+  if (dim == 3) {
+    Lc[0][0] = (M[1][1] * M[2][2] - M[1][2] * M[2][1]) / det;
+    Lc[0][1] = (M[0][2] * M[2][1] - M[0][1] * M[2][2]) / det;
+    Lc[0][2] = (M[0][1] * M[1][2] - M[0][2] * M[1][1]) / det;
+    Lc[1][0] = (M[1][2] * M[2][0] - M[1][0] * M[2][2]) / det;
+    Lc[1][1] = (M[0][0] * M[2][2] - M[0][2] * M[2][0]) / det;
+    Lc[1][2] = (M[0][2] * M[1][0] - M[0][0] * M[1][2]) / det;
+    Lc[2][0] = (M[1][0] * M[2][1] - M[1][1] * M[2][0]) / det;
+    Lc[2][1] = (M[0][1] * M[2][0] - M[0][0] * M[2][1]) / det;
+    Lc[2][2] = (M[0][0] * M[1][1] - M[0][1] * M[1][0]) / det;
+  } else {
+    Lc[0][0] = M[1][1] / det;
+    Lc[0][1] = -M[0][1] / det;
+    Lc[1][0] = -M[1][0] / det;
+    Lc[1][1] = M[0][0] / det;
+  }
+  return true;
+}
+
+// Corrected divergence of a vector field u (e.g. the displacement since the last
+// update): div u = tr(B L), B_ac = sum_j Omega_j (u_j - u_i)_a (grad_i W_ij)_c.
+// Exact for u = A x + b: B = A M, so tr(B L) = tr A.
+template <class X, class U>
+inline double divergence(const PairList &L, int i, const X &x, Field omega, const U &u, int dim,
+                         const double Lc[3][3])
+{
+  double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  for (int m = L.first[i]; m < L.first[i + 1]; ++m) {
+    const int j = L.j[m];
+    const double a = omega[j] * L.g[m];
+    const double gw[3] = {a * (x[i][0] - x[j][0]), a * (x[i][1] - x[j][1]), a * (x[i][2] - x[j][2])};
+    for (int p = 0; p < dim; ++p) {
+      const double du = u(j, p) - u(i, p);
+      for (int c = 0; c < dim; ++c) B[p][c] += du * gw[c];
+    }
+  }
+  double div = 0.0;
+  for (int p = 0; p < dim; ++p)
+    for (int c = 0; c < dim; ++c) div += B[p][c] * Lc[c][p];
+  return div;
+}
+
+// Surface vector of particle i, a_i = -2 Omega_i sum_j Omega_j grad_i W_ij: zero in the
+// interior, the particle's outward share of the body surface where the kernel is
+// truncated. The symmetric gradient splits exactly into
+//   -Omega_i G_i = -Omega_i sum_j Omega_j (p_j - p_i) grad_i W_ij + (p_i - p_ref) a_i,
+// an interior gradient term and the surface traction (p_i - p_ref) a_i.
+template <class X>
+inline void surface_vector(const PairList &L, int i, const X &x, Field omega, double a[3])
+{
+  a[0] = a[1] = a[2] = 0.0;
+  for (int m = L.first[i]; m < L.first[i + 1]; ++m) {
+    const int j = L.j[m];
+    const double w = omega[j] * L.g[m];
+    a[0] += w * (x[i][0] - x[j][0]);
+    a[1] += w * (x[i][1] - x[j][1]);
+    a[2] += w * (x[i][2] - x[j][2]);
+  }
+  const double f = -2.0 * omega[i];
+  a[0] *= f;
+  a[1] *= f;
+  a[2] *= f;
 }
 
 }  // namespace PoreSP
