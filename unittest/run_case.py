@@ -33,6 +33,9 @@ def main():
     deck = os.path.join(a.workdir, os.path.basename(a.deck))
     shutil.copy(a.deck, deck)
     for f in a.file:
+        if not os.path.exists(f):
+            print(f"missing input {f} (did the test that makes it pass?)")
+            return 1
         shutil.copy(f, a.workdir)
     cmd = []
     if a.np > 1:

@@ -325,13 +325,17 @@ void FixSPPorePressure::init()
   // The kernel needs ghosts out to 2h, and they must stay valid while atoms move up
   // to skin/2 between host re-neighbourings: raise the ghost cutoff if it is short.
   // (Comm::setup, which runs after Fix::init, takes MAX(cutneighmax, cutghostuser).)
-  const double need = kernel_.support() + neighbor->skin;
-  if (comm->cutghostuser < need && neighbor->cutneighmax < need) {
+  // LIGGGHTS' granular border optimisation (Comm::decide, comm.cpp) sends only atoms
+  // within cutghost/2 + skin/2 + radius of a sub-domain face, so the ghost cutoff must
+  // be twice the reach: 2 (2h + skin) (the radius is left as margin).
+  const double need = 2.0 * (kernel_.support() + neighbor->skin);
+  if (comm->cutghostuser < need) {
     comm->cutghostuser = need;
     if (comm->me == 0) {
       char msg[256];
       snprintf(msg, sizeof(msg),
-               "Fix sp/porepressure: ghost cutoff raised to %g (kernel support 2h = %g + skin %g); "
+               "Fix sp/porepressure: ghost cutoff raised to %g = 2 (2h + skin), 2h = %g, skin %g "
+               "(LIGGGHTS sends granular ghosts within cutoff/2 + skin/2 + radius); "
                "set it yourself with 'communicate single vel yes cutoff %g'",
                need, kernel_.support(), neighbor->skin, need);
       log_line(msg);

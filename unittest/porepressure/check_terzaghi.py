@@ -9,8 +9,8 @@ import numpy as np
 import poresp_io as io
 
 drained_dir = sys.argv[1]
-q, s0 = 2e4, 1e5
-Kf, k, mu = 2e5, 3e-12, 1e-3
+q, s0 = 1e4, 1e5
+Kf, k, mu = 6e5, 3e-12, 1e-3
 dt = 2e-6
 
 # drained oedometric modulus from the platen travel (same measure as the settlement)
