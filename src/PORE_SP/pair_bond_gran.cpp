@@ -709,9 +709,12 @@ void PairBondGran::compute(int eflag, int vflag)
       const int jtag = static_cast<int>(bi[B_TAG]);
       const int jm = atom->map(jtag);
       if (jm < 0) {
-        char msg[256];
+        char msg[400];
         snprintf(msg, sizeof(msg), "Pair bond/gran: bond partner %d of atom %d is not on this rank nor a ghost; "
-                 "raise the ghost cutoff ('communicate single cutoff ...')", jtag, tag[i]);
+                 "raise the ghost cutoff ('communicate single cutoff ...'), or the partner was lost "
+                 "through a fixed boundary (use boundary m)", jtag, tag[i]);
+        // error->one aborts without flushing the screen file: say it on stderr as well
+        fprintf(stderr, "ERROR on proc %d: %s\n", comm->me, msg);
         error->one(FLERR, msg);
       }
       // closest image only matters with periodic axes (it walks the sametag chain)

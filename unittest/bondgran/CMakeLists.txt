@@ -53,3 +53,9 @@ poresp_deck_test(NAME bondgran_E_fine DECK modulus.in NP 2 CHECK check_modulus.p
 add_test(NAME bondgran_E_scaling COMMAND ${PORESP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_scaling.py
          ${CASES}/bondgran_E_base ${CASES}/bondgran_E_double ${CASES}/bondgran_E_fine)
 set_tests_properties(bondgran_E_scaling PROPERTIES DEPENDS "bondgran_E_base;bondgran_E_double;bondgran_E_fine")
+
+# examples/triaxial deck, short, on the 770-grain specimen: servo confinement from the
+# equal-style variable conf = sig3 - p holds within 2% (hydrostatic stage and axial loading)
+poresp_deck_test(NAME bondgran_triaxial_conf DECK ../../examples/triaxial/triaxial.in NP 2
+                 CHECK check_triaxial.py FILES ucs.data ucs_spec.in
+                 VARS data=ucs.data spec=ucs_spec.in sig3=5e6 nconf=2000 nsteps=5000 TIMEOUT 300)

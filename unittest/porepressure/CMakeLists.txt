@@ -3,12 +3,13 @@ poresp_unit_test(sp_kernel test_kernel.cpp)
 poresp_unit_test(sp_operators test_operators.cpp)
 
 set(CASES ${CMAKE_BINARY_DIR}/unittest/cases)
+set(EX ${PROJECT_SOURCE_DIR}/examples)
 
 # PHYSICS 6.3, 1D diffusion through a fixed pack, on 1, 2 and 4 ranks; the fields
 # of 2 and 4 ranks must equal the serial field to 1e-10 relative.
 foreach(np 1 2 4)
-  poresp_deck_test(NAME pp_diffusion_np${np} DECK diffusion.in NP ${np}
-                   FILES pack_lattice.inc CHECK check_diffusion.py)
+  poresp_deck_test(NAME pp_diffusion_np${np} DECK ${EX}/diffusion/diffusion.in NP ${np}
+                   FILES ${EX}/diffusion/pack_lattice.inc CHECK check_diffusion.py)
   set_tests_properties(pp_diffusion_np${np} PROPERTIES FIXTURES_SETUP diffusion_np${np})
 endforeach()
 foreach(np 2 4)
@@ -23,7 +24,7 @@ endforeach()
 
 # Confined pack (six sp/wall/servo walls): prepared once, then drained reference runs
 # and coupled runs that read its restart file.
-poresp_deck_test(NAME pp_box_prep DECK box_prep.in FILES box_setup.inc)
+poresp_deck_test(NAME pp_box_prep DECK box_prep.in FILES ${EX}/terzaghi/materials.inc box_walls.inc)
 set_tests_properties(pp_box_prep PROPERTIES FIXTURES_SETUP box_pack)
 foreach(c iso unload)
   if(c STREQUAL "unload")
@@ -32,29 +33,58 @@ foreach(c iso unload)
     set(v unload=0)
   endif()
   poresp_deck_test(NAME pp_box_drained_${c} DECK box_drained.in VARS ${v}
-                   FILES box_setup.inc box_walls.inc ${CASES}/pp_box_prep/box.restart)
+                   FILES ${EX}/terzaghi/materials.inc box_walls.inc ${CASES}/pp_box_prep/box.restart)
   set_tests_properties(pp_box_drained_${c} PROPERTIES FIXTURES_REQUIRED box_pack
                        FIXTURES_SETUP box_${c})
 endforeach()
 # PHYSICS 6.2: swelling
 poresp_deck_test(NAME pp_swelling DECK box_swelling.in
-                 FILES box_setup.inc box_walls.inc box_strain.py ${CASES}/pp_box_prep/box.restart
+                 FILES ${EX}/terzaghi/materials.inc box_walls.inc box_strain.py ${CASES}/pp_box_prep/box.restart
                  CHECK check_box.py CHECK_ARGS swelling ${CASES}/pp_box_drained_unload)
 set_tests_properties(pp_swelling PROPERTIES FIXTURES_REQUIRED "box_pack;box_unload")
 
 # Oedometer (periodic sides): PHYSICS 6.5 Terzaghi, with M from the drained run.
-poresp_deck_test(NAME pp_oedo_prep DECK oedo_prep.in FILES box_setup.inc)
+poresp_deck_test(NAME pp_oedo_prep DECK ${EX}/terzaghi/prep.in FILES ${EX}/terzaghi/materials.inc)
 set_tests_properties(pp_oedo_prep PROPERTIES FIXTURES_SETUP oedo_pack)
-poresp_deck_test(NAME pp_oedo_drained DECK oedo_load.in VARS coupled=0 nrun=10000
-                 FILES box_setup.inc ${CASES}/pp_oedo_prep/oedo.restart)
+poresp_deck_test(NAME pp_oedo_drained DECK ${EX}/terzaghi/load.in VARS coupled=0 nrun=10000
+                 FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep/oedo.restart)
 set_tests_properties(pp_oedo_drained PROPERTIES FIXTURES_REQUIRED oedo_pack FIXTURES_SETUP oedo_M)
-poresp_deck_test(NAME pp_terzaghi DECK oedo_load.in VARS coupled=1 nrun=32000
-                 FILES box_setup.inc ${CASES}/pp_oedo_prep/oedo.restart
+poresp_deck_test(NAME pp_terzaghi DECK ${EX}/terzaghi/load.in VARS coupled=1 nrun=32000
+                 FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep/oedo.restart
                  CHECK check_terzaghi.py CHECK_ARGS ${CASES}/pp_oedo_drained)
 set_tests_properties(pp_terzaghi PROPERTIES FIXTURES_REQUIRED "oedo_pack;oedo_M")
 
 # Restart in the middle of the diffusion run, on 1 and 2 ranks
 foreach(np 1 2)
   poresp_deck_test(NAME pp_restart_np${np} DECK diffusion_restart.in NP ${np}
-                   FILES pack_lattice.inc CHECK check_restart.py)
+                   FILES ${EX}/diffusion/pack_lattice.inc CHECK check_restart.py)
 endforeach()
+
+# Bad input: each deck stops with an ERROR containing the expected text.
+set(ERRCHECK ${PROJECT_SOURCE_DIR}/unittest/servowall/check_error.py)
+function(pp_error name args expected)
+  poresp_deck_test(NAME pp_error_${name} DECK bad_input.in NP 1 VARS "args=${args}"
+                   CHECK ${ERRCHECK} CHECK_ARGS --expect-error "${expected}" TIMEOUT 60)
+endfunction()
+pp_error(unknown_kw "n0 0.1 permeability 1e-15 foo 1" "unknown keyword 'foo'")
+pp_error(missing_value "n0 0.1 permeability" "keyword 'permeability' needs 1 value")
+pp_error(not_number "n0 abc permeability 1e-15" "keyword 'n0' expects a number, got 'abc'")
+pp_error(n0_range "n0 1.2 permeability 1e-15" "n0 = 1.2 must lie in (0,1)")
+pp_error(no_n0 "permeability 1e-15" "n0 (initial porosity) is required")
+pp_error(no_perm "n0 0.1" "keyword permeability is required")
+pp_error(perm_neg "n0 0.1 permeability -1" "permeability must be > 0")
+pp_error(visc_zero "n0 0.1 permeability 1e-15 viscosity 0" "viscosity must be > 0")
+pp_error(kf_neg "n0 0.1 permeability 1e-15 Kf -2" "Kf must be > 0")
+pp_error(h_zero "n0 0.1 permeability 1e-15 h 0" "h must be > 0")
+pp_error(h_both "n0 0.1 permeability 1e-15 h 0.001 h_over_d 1" "either h or h_over_d")
+pp_error(kernel "n0 0.1 permeability 1e-15 kernel gauss" "kernel 'gauss' unknown")
+pp_error(group "n0 0.1 permeability 1e-15 drained nosuch 0" "group 'nosuch' does not exist")
+pp_error(every "n0 0.1 permeability 1e-15 every 0" "keyword 'every' expects a positive integer")
+pp_error(biot "n0 0.1 permeability 1e-15 biot 1.5" "biot coefficient must lie in")
+pp_error(cav "n0 0.1 permeability 1e-15 cavitation 1e5" "cavitation pressure must not exceed p_ref")
+pp_error(pinit_var "n0 0.1 permeability 1e-15 p_init v_nosuch" "p_init v_nosuch is not")
+pp_error(drained_var "n0 0.1 permeability 1e-15 drained all v_vx" "drained pressure v_vx is not an equal-style")
+pp_error(strain "n0 0.1 permeability 1e-15 strain foo" "strain must be divergence or solid_fraction")
+poresp_deck_test(NAME pp_error_atom_style DECK bad_input.in NP 1
+                 VARS astyle=atomic "args=n0 0.1 permeability 1e-15"
+                 CHECK ${ERRCHECK} CHECK_ARGS --expect-error "requires an atom style with per-particle" TIMEOUT 60)

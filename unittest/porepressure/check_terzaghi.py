@@ -9,8 +9,8 @@ import numpy as np
 import poresp_io as io
 
 drained_dir = sys.argv[1]
-q, s0 = 1e4, 1e5
-Kf, k, mu = 6e5, 3e-12, 1e-3
+q, s0 = 2e4, 1e5
+Kf, k, mu = 2e5, 3e-12, 1e-3
 dt = 2e-6
 
 # drained oedometric modulus from the platen travel (same measure as the settlement)
@@ -23,10 +23,11 @@ M = q / (dH_drained / H0)
 t = io.thermo("log.lammps")
 n = t[[c for c in t if c.endswith("pp[6]")][0]][0]
 step0 = t["Step"][0]
-# drainage boundary: mean height of the drained layer at the load step; base: the wall
+# drainage boundary: mean height of the drained layer at the load step
 first = io.dump(f"prof.{int(step0)}.txt")
 z_drain = np.mean(first["z"][first["z"] > first["z"].max() - 0.0008])
-H = z_drain - 0.0
+z_base = 0.0  # the base wall (impermeable: the kernel is truncated there)
+H = z_drain - z_base
 cv = (k / mu) / (1.0 / M + n / Kf)
 p0 = q * (1.0 / M) / (1.0 / M + n / Kf)
 print(f"M = {M:.4e} Pa  n = {n:.4f}  H = {H*1e3:.2f} mm  c_v = {cv:.4e} m^2/s  p0 = {p0:.1f} Pa")
@@ -54,7 +55,7 @@ for Tt in (0.05, 0.2, 0.5):
     a = io.dump(f"prof.{st}.txt")
     z, p = a["z"], a["f_pp[1]"]
     # compare layer averages (1 mm slabs): the per-particle field carries the packing noise
-    edges = np.arange(0.0, z_drain + 1e-3, 1e-3)
+    edges = np.arange(z_base, z_drain + 1e-3, 1e-3)
     errs = []
     for lo, hi in zip(edges[:-1], edges[1:]):
         sel = (z >= lo) & (z < hi)

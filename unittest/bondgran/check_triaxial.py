@@ -1,0 +1,28 @@
+#!/usr/bin/env python3
+"""Short run of examples/triaxial/triaxial.in: the four side walls hold the confining stress
+given by the equal-style variable conf (= sig3 - p) within 2%, at the end of the hydrostatic
+stage and at every thermo row of the axial stage before the peak; the top platen reads the same
+confining stress at the end of stage 1; the axial stress rises above it in stage 2."""
+import sys
+
+import numpy as np
+import poresp_io as io
+
+th = io.thermo("log.lammps")
+st = th["stage"]
+conf = th["conf"]
+k1 = np.nonzero(st == 1)[0]
+e1 = k1[-5:]  # end of the hydrostatic stage
+for col in ("s3", "s1"):
+    err = np.abs(th[col][e1] / conf[e1] - 1).max()
+    print(f"stage 1 end: {col} / conf - 1 = {err:.4f}")
+    assert err <= 0.02, f"{col} not at the confining stress"
+k2 = np.nonzero(st == 2)[0]
+q = th["s1"][k2] - th["s3"][k2]
+kp = k2[: int(np.argmax(q)) + 1]
+kp = kp[5:]  # the platen switch from servo to velocity: a few rows of transient
+err = np.abs(th["s3"][kp] / conf[kp] - 1).max()
+print(f"stage 2 up to the peak ({len(kp)} rows): max |s3/conf - 1| = {err:.4f}; peak q = {q.max():.4g} Pa")
+assert err <= 0.02, "side walls lose the confining stress during axial loading"
+assert q.max() > 2 * conf[-1], "axial loading did not build a deviatoric stress"
+print("OK")
