@@ -478,9 +478,7 @@ void FixSPPorePressure::volumetric_strain(double dtc)
     const double lnS = std::log(s[i][COL_S]);
     double deps;
     if (strain_divergence_) {
-      double Lc[3][3];
-      PoreSP::correction_matrix(pairs_, i, x, omega, dim_, Lc);
-      deps = PoreSP::divergence(pairs_, i, x, omega, disp, dim_, Lc);
+      deps = PoreSP::corrected_divergence(pairs_, i, x, omega, disp, dim_);
       const double n = 1.0 - (1.0 - s[i][COL_N]) * std::exp(-deps);
       s[i][COL_N] = std::min(std::max(n, n_min_), n_max_);
     } else {
@@ -697,16 +695,14 @@ void FixSPPorePressure::compute_forces()
   for (int i = 0; i < nlocal; ++i) {
     s[i][COL_FX] = s[i][COL_FY] = s[i][COL_FZ] = 0.0;
     if (!(mask[i] & groupbit)) continue;
-    double G[3];
-    // interior gradient: difference form
-    PoreSP::gradient(pairs_, i, x, omega, pf, p_ref_, false, G);
+    double G[3], a[3];
+    // interior gradient (difference form) and surface vector
+    PoreSP::force_terms(pairs_, i, x, omega, pf, G, a);
     const double om = s[i][COL_OMEGA];
     s[i][COL_FX] = -om * G[0];
     s[i][COL_FY] = -om * G[1];
     s[i][COL_FZ] = -om * G[2];
     if (!symmetric_gradient_) continue;
-    double a[3];
-    PoreSP::surface_vector(pairs_, i, x, omega, a);
     double xu[3];
     domain->unmap(x[i], atom->image[i], xu);
     for (int d = 0; d < 3; ++d) surf[3 * i + d] = a[d];

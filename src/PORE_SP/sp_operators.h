@@ -79,19 +79,10 @@ inline void gradient(const PairList &L, int i, const X &x, Field omega, Field p,
 // L_i = M_i^-1, so that L_i sum_j Omega_j (f_j - f_i) grad_i W_ij is the exact gradient of any
 // linear f, also where the kernel is truncated (free surfaces, walls). With
 // grad_i W_ij = g r_ij, M_i = -sum_j Omega_j g r (x) r (symmetric, positive definite).
-// Returns false (and the isotropic normalisation d / tr M) when M_i is ill-conditioned,
-// e.g. for a particle with fewer than dim + 1 neighbours.
-template <class X>
-inline bool correction_matrix(const PairList &L, int i, const X &x, Field omega, int dim, double Lc[3][3])
+// invert_correction returns false (and the isotropic normalisation d / tr M) when M_i is
+// ill-conditioned, e.g. for a particle with fewer than dim + 1 neighbours.
+inline bool invert_correction(const double M[3][3], int dim, double Lc[3][3])
 {
-  double M[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  for (int m = L.first[i]; m < L.first[i + 1]; ++m) {
-    const int j = L.j[m];
-    const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-    const double a = -omega[j] * L.g[m];
-    for (int p = 0; p < dim; ++p)
-      for (int q = 0; q < dim; ++q) M[p][q] += a * r[p] * r[q];
-  }
   for (int p = 0; p < 3; ++p)
     for (int q = 0; q < 3; ++q) Lc[p][q] = 0.0;
   double tr = 0.0;
@@ -130,26 +121,59 @@ inline bool correction_matrix(const PairList &L, int i, const X &x, Field omega,
 }
 
 // Corrected divergence of a vector field u (e.g. the displacement since the last
-// update): div u = tr(B L), B_ac = sum_j Omega_j (u_j - u_i)_a (grad_i W_ij)_c.
-// Exact for u = A x + b: B = A M, so tr(B L) = tr A.
+// update), in one pass over the pairs: div u = tr(B L), L = M^-1 as above and
+// B_ac = sum_j Omega_j (u_j - u_i)_a (grad_i W_ij)_c. Exact for u = A x + b
+// (B = A M, so tr(B L) = tr A), also at truncated kernels.
 template <class X, class U>
-inline double divergence(const PairList &L, int i, const X &x, Field omega, const U &u, int dim,
-                         const double Lc[3][3])
+inline double corrected_divergence(const PairList &L, int i, const X &x, Field omega, const U &u, int dim)
 {
+  double M[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
   double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
   for (int m = L.first[i]; m < L.first[i + 1]; ++m) {
     const int j = L.j[m];
     const double a = omega[j] * L.g[m];
-    const double gw[3] = {a * (x[i][0] - x[j][0]), a * (x[i][1] - x[j][1]), a * (x[i][2] - x[j][2])};
+    if (a == 0.0) continue;  // outside the support (skin shell)
+    const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
     for (int p = 0; p < dim; ++p) {
       const double du = u(j, p) - u(i, p);
-      for (int c = 0; c < dim; ++c) B[p][c] += du * gw[c];
+      for (int c = 0; c < dim; ++c) {
+        M[p][c] -= a * r[p] * r[c];
+        B[p][c] += du * a * r[c];
+      }
     }
   }
+  double Lc[3][3];
+  invert_correction(M, dim, Lc);
   double div = 0.0;
   for (int p = 0; p < dim; ++p)
     for (int c = 0; c < dim; ++c) div += B[p][c] * Lc[c][p];
   return div;
+}
+
+// Both force terms of particle i in one pass (see surface_vector and gradient):
+// G = sum_j Omega_j (p_j - p_i) grad_i W_ij (interior gradient, difference form) and
+// the surface vector a.
+template <class X>
+inline void force_terms(const PairList &L, int i, const X &x, Field omega, Field p, double G[3], double a[3])
+{
+  G[0] = G[1] = G[2] = 0.0;
+  a[0] = a[1] = a[2] = 0.0;
+  const double pi = p[i];
+  for (int m = L.first[i]; m < L.first[i + 1]; ++m) {
+    const int j = L.j[m];
+    const double w = omega[j] * L.g[m];
+    if (w == 0.0) continue;
+    const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+    const double dp = p[j] - pi;
+    for (int d = 0; d < 3; ++d) {
+      G[d] += w * dp * r[d];
+      a[d] += w * r[d];
+    }
+  }
+  const double f = -2.0 * omega[i];
+  a[0] *= f;
+  a[1] *= f;
+  a[2] *= f;
 }
 
 // Surface vector of particle i, a_i = -2 Omega_i sum_j Omega_j grad_i W_ij: zero in the

@@ -111,13 +111,19 @@ struct PairList {
   // Refresh kernel values for the current positions (pairs beyond the support get 0).
   template <class X> void update_geometry(const X &x, const Kernel &kern)
   {
+    const double cut2 = kern.support() * kern.support();
     for (int i = 0; i < nlocal; ++i)
       for (int m = first[i]; m < first[i + 1]; ++m) {
         const int k = j[m];
         double dx = x[i][0] - x[k][0], dy = x[i][1] - x[k][1], dz = x[i][2] - x[k][2];
-        double rr2 = dx * dx + dy * dy + dz * dz;
-        double r = std::sqrt(rr2);
+        const double rr2 = dx * dx + dy * dy + dz * dz;
         r2[m] = rr2;
+        if (rr2 >= cut2) {  // in the skin shell: no kernel contribution, no sqrt
+          w[m] = 0.0;
+          g[m] = 0.0;
+          continue;
+        }
+        const double r = std::sqrt(rr2);
         w[m] = kern.W(r);
         g[m] = (r > 0.0) ? kern.dWdr(r) / r : 0.0;
       }

@@ -2,13 +2,17 @@
 M is measured on the same pack (drained run, log of the case given as argv[1]),
 the porosity is the fix's own mean porosity at the load step. Asserts the pressure
 profile within 3% of p0 at T = 0.05, 0.2, 0.5 and the settlement within 3% of the
-final consolidation settlement."""
+final consolidation settlement.
+usage: check_terzaghi.py DRAINED_DIR [PROFILE_TOL SETTLEMENT_TOL] (defaults 0.03 0.03,
+the tolerance of the specification)."""
 import math
 import sys
 import numpy as np
 import poresp_io as io
 
 drained_dir = sys.argv[1]
+ptol = float(sys.argv[2]) if len(sys.argv) > 2 else 0.03
+stol = float(sys.argv[3]) if len(sys.argv) > 3 else 0.03
 q, s0 = 2e4, 1e5
 Kf, k, mu = 2e5, 3e-12, 1e-3
 dt = 2e-6
@@ -71,6 +75,6 @@ for Tt in (0.05, 0.2, 0.5):
     serr = abs(s_num - s_exact) / s_final
     print(f"T = {T:.3f}: max layer error {100*err:.2f}% of p0; settlement {s_num*1e6:.2f} um "
           f"vs {s_exact*1e6:.2f} um ({100*serr:.2f}% of final)")
-    ok &= err <= 0.03 and serr <= 0.03
-assert ok, "Terzaghi profile or settlement outside 3%"
+    ok &= err <= ptol and serr <= stol
+assert ok, f"Terzaghi profile or settlement outside {100*ptol:.0f}% / {100*stol:.0f}%"
 print("OK")

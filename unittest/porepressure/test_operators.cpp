@@ -181,6 +181,25 @@ TEST(Lattice3D, UniformExcessPressureLoadsOnlyTheSurface)
   }
 }
 
+// The corrected divergence is exact for an affine displacement at every particle,
+// surface and corner particles included (that is why it is the default strain measure).
+TEST(Lattice3D, CorrectedDivergenceExactForAffineDisplacement)
+{
+  PackSetup s(8, 1.2, 3);
+  const double A[3][3] = {{-2e-3, 3e-4, 0.0}, {1e-4, 5e-4, -2e-4}, {0.0, 7e-4, -1e-3}};
+  std::vector<double> u(3 * s.lat.size());
+  for (int i = 0; i < s.lat.size(); ++i)
+    for (int p = 0; p < 3; ++p) {
+      u[3 * i + p] = 1e-6;  // rigid shift: no strain
+      for (int q = 0; q < 3; ++q) u[3 * i + p] += A[p][q] * s.lat.x[i][q];
+    }
+  auto uf = [&u](int j, int p) { return u[3 * j + p]; };
+  const double trA = A[0][0] + A[1][1] + A[2][2];
+  for (int i = 0; i < s.lat.size(); ++i)
+    EXPECT_NEAR(corrected_divergence(s.L, i, s.lat.x, Field(s.omega.data()), uf, 3), trA, 1e-12)
+        << "particle " << i;
+}
+
 TEST(Lattice2D, SolidFractionGradientLaplacian)
 {
   PackSetup s(30, 1.5, 2);
