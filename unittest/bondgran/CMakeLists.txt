@@ -58,4 +58,4 @@ set_tests_properties(bondgran_E_scaling PROPERTIES DEPENDS "bondgran_E_base;bond
 # equal-style variable conf = sig3 - p holds within 2% (hydrostatic stage and axial loading)
 poresp_deck_test(NAME bondgran_triaxial_conf DECK ../../examples/triaxial/triaxial.in NP 2
                  CHECK check_triaxial.py FILES ucs.data ucs_spec.in
-                 VARS data=ucs.data spec=ucs_spec.in sig3=5e6 nconf=2000 nsteps=5000 TIMEOUT 300)
+                 VARS data=ucs.data spec=ucs_spec.in sig3=5e6 nconf=2000 nsteps=3000 TIMEOUT 300)

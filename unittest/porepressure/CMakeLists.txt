@@ -101,3 +101,9 @@ pp_error(strain "n0 0.1 permeability 1e-15 strain foo" "strain must be divergenc
 poresp_deck_test(NAME pp_error_atom_style DECK bad_input.in NP 1
                  VARS astyle=atomic "args=n0 0.1 permeability 1e-15"
                  CHECK ${ERRCHECK} CHECK_ARGS --expect-error "requires an atom style with per-particle" TIMEOUT 60)
+# Terzaghi on 2 ranks against the serial run (within 1%)
+set_tests_properties(pp_terzaghi PROPERTIES FIXTURES_SETUP terzaghi_np1)
+poresp_deck_test(NAME pp_terzaghi_np2 DECK ${EX}/terzaghi/load.in NP 2 VARS coupled=1 nrun=32000
+                 FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep/oedo.restart
+                 CHECK compare_terzaghi.py CHECK_ARGS ${CASES}/pp_terzaghi)
+set_tests_properties(pp_terzaghi_np2 PROPERTIES FIXTURES_REQUIRED "oedo_pack;terzaghi_np1")
