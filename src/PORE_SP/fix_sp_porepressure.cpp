@@ -62,7 +62,7 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       h_(0.0), eta2_(0.0), dim_(3), h_fixed_(false),
       store_(NULL), last_update_(-1), forces_valid_(false), list_lastcall_(-1),
       list_valid_(false), comm_stage_(STAGE_P), last_nsub_(0), last_dt_limit_(0.0),
-      stats_step_(-1), last_surface_scale_(1.0), nan_warned_(0)
+      stats_step_(-1), last_surface_scale_(1.0), dt_fluid_(0.0)
 {
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Fix sp/porepressure requires an atom style with per-particle "
@@ -385,6 +385,7 @@ void FixSPPorePressure::stability_report()
   if (g[0] >= 1e300) return;
   const double Ss = PoreSP::storage(n0_, Kf_, alpha_, Ks_);
   const double dt_fluid = PoreSP::fluid_stable_dt(g[0], g[1], alpha_, Ss);
+  dt_fluid_ = dt_fluid;
   const double dt_couple = update->dt * nevery_;
   // simple-cubic estimate of the diffusion limit for the log; the update uses the
   // exact limit of the discrete operator on the current pack
@@ -473,6 +474,7 @@ void FixSPPorePressure::volumetric_strain(double dtc)
   }
   const PoreSP::Field omega = column(COL_OMEGA);
   auto disp = [s](int j, int d) { return s[j][COL_DX + d]; };
+  double deps_max = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double lnS = std::log(s[i][COL_S]);
@@ -487,6 +489,21 @@ void FixSPPorePressure::volumetric_strain(double dtc)
     s[i][COL_LNS] = lnS;
     s[i][COL_EPSDOT] = (dtc > 0.0) ? deps / dtc : 0.0;
     s[i][COL_P] -= alpha_ * deps / ss_[i];
+    deps_max = std::max(deps_max, std::fabs(deps));
+  }
+  // A quasi-static skeleton strains by far less than 5% between two updates; more means
+  // the explicit fluid-solid coupling has gone unstable (undrained stiffening, PHYSICS 5).
+  // Stop before the particles fly apart (LIGGGHTS would go on with lost atoms).
+  double deps_all = 0.0;
+  MPI_Allreduce(&deps_max, &deps_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (!(deps_all <= 0.05)) {
+    char msg[512];
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: unstable coupling at step " BIGINT_FORMAT
+             ": volumetric strain %g in one update; the DEM step x 'every' must stay below the "
+             "undrained stability limit %g s (fluid stiffness K_f/n): use timestep <= %g with every %d",
+             update->ntimestep, deps_all, dt_fluid_, dt_fluid_ / nevery_, nevery_);
+    error->all(FLERR, msg);
   }
 }
 

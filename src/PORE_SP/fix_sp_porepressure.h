@@ -114,7 +114,7 @@ class FixSPPorePressure : public Fix {
   bigint stats_step_;
   double stats_[10];
   double last_surface_scale_;
-  int nan_warned_;
+  double dt_fluid_;              // undrained stability limit of the DEM step x every [s]
 
   // ---- helpers ----
   double number(const char *kw, const char *val);

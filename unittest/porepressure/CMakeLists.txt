@@ -107,3 +107,11 @@ poresp_deck_test(NAME pp_terzaghi_np2 DECK ${EX}/terzaghi/load.in NP 2 VARS coup
                  FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep/oedo.restart
                  CHECK compare_terzaghi.py CHECK_ARGS ${CASES}/pp_terzaghi)
 set_tests_properties(pp_terzaghi_np2 PROPERTIES FIXTURES_REQUIRED "oedo_pack;terzaghi_np1")
+
+# Stability (PHYSICS 5): water (K_f/n = 22 GPa) on the soft test pack with a DEM step
+# 300x above the undrained limit. The run must warn with a suggested step and then stop
+# with an ERROR instead of blowing the pack apart.
+poresp_deck_test(NAME pp_unstable DECK box_skempton.in VARS Kf=2.2e9 perm=1e-17 every=5 nrun=3000
+                 FILES ${EX}/terzaghi/materials.inc box_walls.inc ${CASES}/pp_box_prep/box.restart
+                 CHECK ${ERRCHECK} CHECK_ARGS --expect-error "unstable coupling" TIMEOUT 120)
+set_tests_properties(pp_unstable PROPERTIES FIXTURES_REQUIRED box_pack)
