@@ -630,7 +630,8 @@ void FixSPPorePressure::diffuse(double dt_total)
   const int *mask = atom->mask;
   double **s = store_;
   const int np = static_cast<int>(pairs_.size());
-  std::vector<double> coef(np);  // Omega_j kappa_ij lap_ij / S_s,i
+  coef_.resize(np);  // Omega_j kappa_ij lap_ij / S_s,i (rows of held particles unused)
+  double *coef = coef_.data();
   const PoreSP::Field omega = column(COL_OMEGA), kappa = column(COL_KAPPA), pf = column(COL_P);
   // drained particles are held: they need no row (and must not set the step limit)
   int heldbits = 0;
@@ -640,7 +641,7 @@ void FixSPPorePressure::diffuse(double dt_total)
   double diag_max = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     if (!free_[i]) continue;
-    const double diag = PoreSP::diffusion_row(pairs_, i, omega, kappa, ss_[i], eta2_, coef.data());
+    const double diag = PoreSP::diffusion_row(pairs_, i, omega, kappa, ss_[i], eta2_, coef);
     diag_max = std::max(diag_max, diag);
   }
   double diag_all = 0.0;
@@ -673,7 +674,7 @@ void FixSPPorePressure::diffuse(double dt_total)
     for (int i = 0; i < nlocal; ++i) {
       lap_[i] = 0.0;
       if (!free_[i]) continue;
-      const double acc = PoreSP::apply_row(pairs_, i, coef.data(), pf);
+      const double acc = PoreSP::apply_row(pairs_, i, coef, pf);
       lap_[i] = acc;
     }
     for (int i = 0; i < nlocal; ++i)
@@ -705,7 +706,8 @@ void FixSPPorePressure::compute_forces()
   double **x = atom->x;
   double **s = store_;
   const PoreSP::Field omega = column(COL_OMEGA), pf = column(COL_P);
-  std::vector<double> surf(symmetric_gradient_ ? 3 * nlocal : 0);
+  surf_.resize(symmetric_gradient_ ? 3 * nlocal : 0);
+  double *surf = surf_.data();
   // sums: 0 x.a, 1 interior S, 2 interior count, 3 solid volume, 4 max S
   double loc[4] = {0.0, 0.0, 0.0, 0.0};
   double smax = 0.0;
@@ -727,7 +729,7 @@ void FixSPPorePressure::compute_forces()
     for (int d = 0; d < dim_; ++d)
       if (!domain->periodicity[d]) loc[0] += xu[d] * a[d];
     const double amag = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    const double ascale = std::pow(om, (dim_ - 1.0) / dim_);
+    const double ascale = (dim_ == 3) ? std::cbrt(om) * std::cbrt(om) : std::sqrt(om);  // Omega^((d-1)/d)
     if (amag < 0.05 * ascale) { loc[1] += s[i][COL_S]; loc[2] += 1.0; }
     loc[3] += vol_[i];
     smax = std::max(smax, s[i][COL_S]);

@@ -107,7 +107,9 @@ class FixSPPorePressure : public Fix {
   std::vector<double> vol_;      // solid volume of owned + ghost
   std::vector<double> ss_;       // storage coefficient of owned
   std::vector<double> lap_;
-  std::vector<int> free_;        // owned, in group, not drained (scratch)      // Laplacian sums of owned (scratch)
+  std::vector<int> free_;        // owned, in group, not drained (scratch)
+  std::vector<double> coef_;     // diffusion coefficients per pair (scratch)
+  std::vector<double> surf_;     // surface vectors of owned particles (scratch)      // Laplacian sums of owned (scratch)
   int comm_stage_;               // what pack_comm sends
   int last_nsub_;
   double last_dt_limit_;

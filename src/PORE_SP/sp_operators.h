@@ -97,7 +97,7 @@ inline bool invert_correction(const double M[3][3], int dim, double Lc[3][3])
     det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
   }
   // ill-conditioned: the smallest eigenvalue is far below the mean one
-  if (det < 1.0e-3 * std::pow(t, dim)) {
+  if (det < 1.0e-3 * (dim == 3 ? t * t * t : t * t)) {
     for (int p = 0; p < dim; ++p) Lc[p][p] = 1.0 / t;
     return false;
   }
@@ -127,21 +127,25 @@ inline bool invert_correction(const double M[3][3], int dim, double Lc[3][3])
 template <class X, class U>
 inline double corrected_divergence(const PairList &L, int i, const X &x, Field omega, const U &u, int dim)
 {
-  double M[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  // accumulated as scalars (M symmetric): this is the hottest loop of the fix
+  double m00 = 0, m01 = 0, m02 = 0, m11 = 0, m12 = 0, m22 = 0;
+  double b00 = 0, b01 = 0, b02 = 0, b10 = 0, b11 = 0, b12 = 0, b20 = 0, b21 = 0, b22 = 0;
+  const double ui0 = u(i, 0), ui1 = u(i, 1), ui2 = (dim == 3) ? u(i, 2) : 0.0;
   for (int m = L.first[i]; m < L.first[i + 1]; ++m) {
     const int j = L.j[m];
     const double a = omega[j] * L.g[m];
     if (a == 0.0) continue;  // outside the support (skin shell)
-    const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-    for (int p = 0; p < dim; ++p) {
-      const double du = u(j, p) - u(i, p);
-      for (int c = 0; c < dim; ++c) {
-        M[p][c] -= a * r[p] * r[c];
-        B[p][c] += du * a * r[c];
-      }
-    }
+    const double r0 = x[i][0] - x[j][0], r1 = x[i][1] - x[j][1], r2 = (dim == 3) ? x[i][2] - x[j][2] : 0.0;
+    const double a0 = a * r0, a1 = a * r1, a2 = a * r2;
+    m00 -= a0 * r0; m01 -= a0 * r1; m02 -= a0 * r2;
+    m11 -= a1 * r1; m12 -= a1 * r2; m22 -= a2 * r2;
+    const double d0 = u(j, 0) - ui0, d1 = u(j, 1) - ui1, d2 = (dim == 3) ? u(j, 2) - ui2 : 0.0;
+    b00 += d0 * a0; b01 += d0 * a1; b02 += d0 * a2;
+    b10 += d1 * a0; b11 += d1 * a1; b12 += d1 * a2;
+    b20 += d2 * a0; b21 += d2 * a1; b22 += d2 * a2;
   }
+  const double M[3][3] = {{m00, m01, m02}, {m01, m11, m12}, {m02, m12, m22}};
+  const double B[3][3] = {{b00, b01, b02}, {b10, b11, b12}, {b20, b21, b22}};
   double Lc[3][3];
   invert_correction(M, dim, Lc);
   double div = 0.0;

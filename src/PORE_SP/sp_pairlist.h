@@ -124,8 +124,10 @@ struct PairList {
           continue;
         }
         const double r = std::sqrt(rr2);
-        w[m] = kern.W(r);
-        g[m] = (r > 0.0) ? kern.dWdr(r) / r : 0.0;
+        double wv, dw;
+        kern.eval(r, wv, dw);
+        w[m] = wv;
+        g[m] = (r > 0.0) ? dw / r : 0.0;
       }
   }
 };

@@ -46,6 +46,17 @@ TEST_P(KernelTest, DerivativeMatchesFiniteDifference)
   }
 }
 
+TEST_P(KernelTest, EvalEqualsSeparateCalls)
+{
+  Kernel k(GetParam().t, GetParam().dim, 0.5);
+  for (double r = 0.0; r < 1.2; r += 0.0173) {
+    double w, dw;
+    k.eval(r, w, dw);
+    EXPECT_NEAR(w, k.W(r), 1e-14 * k.W(0.0));
+    EXPECT_NEAR(dw, k.dWdr(r), 1e-14 * k.W(0.0));
+  }
+}
+
 TEST_P(KernelTest, CompactSupportPositiveDecreasing)
 {
   Kernel k(GetParam().t, GetParam().dim, 0.5);
