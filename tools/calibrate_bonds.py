@@ -214,7 +214,7 @@ def main():
         if stuck:
             msg = (f"UCS/T = {ratio:.3g} is about the most this bonded-sphere model reaches here (target "
                    f"{target_ratio:.3g}, c/sigma_t would have to leave [0.5, 20]); {a.priority} is "
-                   f"matched, the other strength is what the model gives")
+                   f"scaled to its target, the other strength is what the model gives")
             notes.append(msg)
             print("  " + msg)
             # keep c/sigma_t, scale both strengths until the priority peak is within tol (the
@@ -229,6 +229,12 @@ def main():
                 if abs(val / target - 1) <= a.tol:
                     break
                 f = target / val
+            if abs(val / target - 1) > a.tol:
+                msg = (f"{a.priority} not within tol after 4 scaling steps ({val:.4g} vs {target:.4g}): "
+                       f"the peak of this small specimen scatters by several % under tiny parameter "
+                       f"changes once damage is progressive; use a larger specimen or several seeds")
+                notes.append(msg)
+                print("  " + msg)
             if a.priority == "ucs":
                 ucs, bd = val, R.bd_peak(p)
             else:
