@@ -34,6 +34,7 @@
 #include "modify.h"
 #include "neighbor.h"
 #include "update.h"
+#include "fix_sp_wall_servo.h"
 #include "variable.h"
 
 #include "sp_operators.h"
@@ -181,6 +182,10 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       else if (strcmp(arg[iarg + 1], "difference") == 0) symmetric_gradient_ = 0;
       else error->all(FLERR, "Fix sp/porepressure: gradient must be symmetric or difference");
       iarg += 2;
+    } else if (strcmp(kw, "wall") == 0) {
+      need(1);
+      wall_ids_.push_back(arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(kw, "strain") == 0) {
       need(1);
       if (strcmp(arg[iarg + 1], "divergence") == 0) strain_divergence_ = 1;
@@ -318,6 +323,22 @@ void FixSPPorePressure::init()
                p_init_var_.c_str());
       error->all(FLERR, msg);
     }
+  }
+
+  walls_.clear();
+  for (size_t k = 0; k < wall_ids_.size(); ++k) {
+    const int ifix = modify->find_fix(wall_ids_[k].c_str());
+    FixSPWallServo *w = (ifix >= 0) ? dynamic_cast<FixSPWallServo *>(modify->fix[ifix]) : NULL;
+    if (!w) {
+      char msg[256];
+      snprintf(msg, sizeof(msg), "Fix sp/porepressure: wall '%s' is not a fix sp/wall/servo", wall_ids_[k].c_str());
+      error->all(FLERR, msg);
+    }
+    walls_.push_back(w);
+  }
+  if (wall_prev_.size() != walls_.size()) {
+    wall_prev_.resize(walls_.size());
+    for (size_t k = 0; k < walls_.size(); ++k) wall_prev_[k] = walls_[k]->position();
   }
 
   compute_smoothing_length();
@@ -474,13 +495,21 @@ void FixSPPorePressure::volumetric_strain(double dtc)
   }
   const PoreSP::Field omega = column(COL_OMEGA);
   auto disp = [s](int j, int d) { return s[j][COL_DX + d]; };
+  std::vector<PoreSP::Plane> planes(walls_.size());
+  for (size_t k = 0; k < walls_.size(); ++k) {
+    planes[k].axis = walls_[k]->axis();
+    planes[k].pos = walls_[k]->position();
+    planes[k].du = planes[k].pos - wall_prev_[k];
+    wall_prev_[k] = planes[k].pos;
+  }
   double deps_max = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double lnS = std::log(s[i][COL_S]);
     double deps;
     if (strain_divergence_) {
-      deps = PoreSP::corrected_divergence(pairs_, i, x, omega, disp, dim_);
+      deps = PoreSP::corrected_divergence(pairs_, i, x, omega, disp, dim_, planes.data(),
+                                          static_cast<int>(planes.size()), &kernel_);
       const double n = 1.0 - (1.0 - s[i][COL_N]) * std::exp(-deps);
       s[i][COL_N] = std::min(std::max(n, n_min_), n_max_);
     } else {

@@ -88,6 +88,9 @@ class FixSPPorePressure : public Fix {
   double max_substeps_;
   struct Drained { std::string group; int bit; double value; std::string var; };
   std::vector<Drained> drained_;
+  std::vector<std::string> wall_ids_;   // sp/wall/servo fixes mirrored by the strain measure
+  std::vector<class FixSPWallServo *> walls_;
+  std::vector<double> wall_prev_;       // wall positions at the last update
 
   // ---- derived ----
   PoreSP::Kernel kernel_;

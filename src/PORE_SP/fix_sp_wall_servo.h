@@ -43,6 +43,11 @@ class FixSPWallServo : public Fix {
   void write_restart(FILE *);
   void restart(char *);
 
+  // read access for other styles (fix sp/porepressure mirrors the wall plane)
+  int axis() const { return axis_; }
+  int side() const { return side_; }
+  double position() const { return xw_; }
+
  private:
   enum Mode { MODE_FIXED = 0, MODE_STRESS, MODE_VELOCITY };
   // a deck value: a number or an equal-style variable v_name

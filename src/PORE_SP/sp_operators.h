@@ -124,8 +124,22 @@ inline bool invert_correction(const double M[3][3], int dim, double Lc[3][3])
 // update), in one pass over the pairs: div u = tr(B L), L = M^-1 as above and
 // B_ac = sum_j Omega_j (u_j - u_i)_a (grad_i W_ij)_c. Exact for u = A x + b
 // (B = A M, so tr(B L) = tr A), also at truncated kernels.
+// A rigid planar wall for the strain measure: plane coordinate pos along axis, moved by
+// du since the last update. The kernel cannot see a wall, so without images the pore
+// space between a wall and its first particle layer would not count (measured: the
+// first layer then under-reads its compression by about 40%). Each particle near the
+// plane gets the mirror images of itself and its neighbours, displaced as a mirror
+// moving with the wall (normal displacement 2 du - u_n).
+struct Plane {
+  int axis;
+  double pos;
+  double du;
+};
+
 template <class X, class U>
-inline double corrected_divergence(const PairList &L, int i, const X &x, Field omega, const U &u, int dim)
+inline double corrected_divergence(const PairList &L, int i, const X &x, Field omega, const U &u, int dim,
+                                   const Plane *planes = nullptr, int nplanes = 0,
+                                   const Kernel *kern = nullptr)
 {
   // accumulated as scalars (M symmetric): this is the hottest loop of the fix
   double m00 = 0, m01 = 0, m02 = 0, m11 = 0, m12 = 0, m22 = 0;
@@ -143,6 +157,31 @@ inline double corrected_divergence(const PairList &L, int i, const X &x, Field o
     b00 += d0 * a0; b01 += d0 * a1; b02 += d0 * a2;
     b10 += d1 * a0; b11 += d1 * a1; b12 += d1 * a2;
     b20 += d2 * a0; b21 += d2 * a1; b22 += d2 * a2;
+  }
+  // mirror images across wall planes (see Plane): the wall gap is part of the pore space
+  for (int k = 0; k < nplanes; ++k) {
+    const Plane &pl = planes[k];
+    const double di = x[i][pl.axis] - pl.pos;
+    if (std::fabs(di) >= kern->support()) continue;
+    for (int m = L.first[i] - 1; m < L.first[i + 1]; ++m) {
+      const int j = (m < L.first[i]) ? i : L.j[m];  // the particle's own image first
+      double xj[3] = {x[j][0], x[j][1], x[j][2]};
+      xj[pl.axis] = 2.0 * pl.pos - xj[pl.axis];
+      const double r0 = x[i][0] - xj[0], r1 = x[i][1] - xj[1], r2 = (dim == 3) ? x[i][2] - xj[2] : 0.0;
+      const double rr = r0 * r0 + r1 * r1 + r2 * r2;
+      if (rr >= kern->support() * kern->support() || rr <= 0.0) continue;
+      const double rn = std::sqrt(rr);
+      const double a = omega[j] * kern->dWdr(rn) / rn;
+      const double a0 = a * r0, a1 = a * r1, a2 = a * r2;
+      m00 -= a0 * r0; m01 -= a0 * r1; m02 -= a0 * r2;
+      m11 -= a1 * r1; m12 -= a1 * r2; m22 -= a2 * r2;
+      double uj[3] = {u(j, 0), u(j, 1), (dim == 3) ? u(j, 2) : 0.0};
+      uj[pl.axis] = pl.du;
+      const double d0 = uj[0] - ui0, d1 = uj[1] - ui1, d2 = uj[2] - ui2;
+      b00 += d0 * a0; b01 += d0 * a1; b02 += d0 * a2;
+      b10 += d1 * a0; b11 += d1 * a1; b12 += d1 * a2;
+      b20 += d2 * a0; b21 += d2 * a1; b22 += d2 * a2;
+    }
   }
   const double M[3][3] = {{m00, m01, m02}, {m01, m11, m12}, {m02, m12, m22}};
   const double B[3][3] = {{b00, b01, b02}, {b10, b11, b12}, {b20, b21, b22}};

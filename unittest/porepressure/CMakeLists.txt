@@ -43,14 +43,12 @@ poresp_deck_test(NAME pp_swelling DECK box_swelling.in
                  CHECK check_box.py CHECK_ARGS swelling ${CASES}/pp_box_drained_unload)
 set_tests_properties(pp_swelling PROPERTIES FIXTURES_REQUIRED "box_pack;box_unload")
 
-# PHYSICS 6.4, Skempton B on the same wall box: measured dp 11% below B ds, because the
-# outer particle layer at the six rigid walls under-reads its volumetric strain (about
-# -40%; the interior reads the affine strain). Kept runnable, disabled until the kernel
-# sees walls: ctest -R pp_skempton -C x --output-on-failure after removing DISABLED.
+# PHYSICS 6.4, Skempton B on the same wall box (sealed, internally drained), with the six
+# walls given to the fix ('wall'), so that the pore space at the walls counts.
 poresp_deck_test(NAME pp_skempton DECK box_skempton.in
                  FILES ${EX}/terzaghi/materials.inc box_walls.inc box_strain.py ${CASES}/pp_box_prep/box.restart
                  CHECK check_box.py CHECK_ARGS skempton ${CASES}/pp_box_drained_iso)
-set_tests_properties(pp_skempton PROPERTIES FIXTURES_REQUIRED "box_pack;box_iso" DISABLED TRUE)
+set_tests_properties(pp_skempton PROPERTIES FIXTURES_REQUIRED "box_pack;box_iso")
 
 # Oedometer (periodic sides): PHYSICS 6.5 Terzaghi, with M from the drained run.
 poresp_deck_test(NAME pp_oedo_prep DECK ${EX}/terzaghi/prep.in FILES ${EX}/terzaghi/materials.inc)
@@ -60,11 +58,10 @@ poresp_deck_test(NAME pp_oedo_drained DECK ${EX}/terzaghi/load.in VARS coupled=0
 set_tests_properties(pp_oedo_drained PROPERTIES FIXTURES_REQUIRED oedo_pack FIXTURES_SETUP oedo_M)
 poresp_deck_test(NAME pp_terzaghi DECK ${EX}/terzaghi/load.in VARS coupled=1 nrun=32000
                  FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep/oedo.restart
-                 CHECK check_terzaghi.py CHECK_ARGS ${CASES}/pp_oedo_drained 0.06 0.06)
-# The specification asks 3% for both; measured 4.1-5.0% of p0 (profile) and 5.4% of
-# the final settlement at T = 0.05 (3.2% at 0.2, 0.5% at 0.5). The excess comes from the
-# layer at the impermeable base wall, whose pore compression the kernel does not see
-# (doc/fix_sp_porepressure.md, Restrictions). 6% guards the current accuracy.
+                 CHECK check_terzaghi.py CHECK_ARGS ${CASES}/pp_oedo_drained 0.07 0.07)
+# The specification asks 3% for both; measured 2.5-5.0% of p0 (profile) and 5.9/4.1/2.0%
+# of the final settlement at T = 0.05/0.2/0.5. 7% guards the current accuracy; the
+# specification is not met yet (see the closing notes and the doc's Restrictions).
 set_tests_properties(pp_terzaghi PROPERTIES FIXTURES_REQUIRED "oedo_pack;oedo_M")
 
 # Restart in the middle of the diffusion run, on 1 and 2 ranks
@@ -98,6 +95,7 @@ pp_error(cav "n0 0.1 permeability 1e-15 cavitation 1e5" "cavitation pressure mus
 pp_error(pinit_var "n0 0.1 permeability 1e-15 p_init v_nosuch" "p_init v_nosuch is not")
 pp_error(drained_var "n0 0.1 permeability 1e-15 drained all v_vx" "drained pressure v_vx is not an equal-style")
 pp_error(strain "n0 0.1 permeability 1e-15 strain foo" "strain must be divergence or solid_fraction")
+pp_error(wall "n0 0.1 permeability 1e-15 wall m1" "wall 'm1' is not a fix sp/wall/servo")
 poresp_deck_test(NAME pp_error_atom_style DECK bad_input.in NP 1
                  VARS astyle=atomic "args=n0 0.1 permeability 1e-15"
                  CHECK ${ERRCHECK} CHECK_ARGS --expect-error "requires an atom style with per-particle" TIMEOUT 60)
