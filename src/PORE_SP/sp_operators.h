@@ -193,7 +193,7 @@ inline double corrected_divergence(const PairList &L, int i, const X &x, Field o
   return div;
 }
 
-// Both force terms of particle i in one pass (see surface_vector and gradient):
+// Both force terms of particle i in one pass (the split of the symmetric gradient below):
 // G = sum_j Omega_j (p_j - p_i) grad_i W_ij (interior gradient, difference form) and
 // the surface vector a.
 template <class X>
@@ -219,27 +219,11 @@ inline void force_terms(const PairList &L, int i, const X &x, Field omega, Field
   a[2] *= f;
 }
 
-// Surface vector of particle i, a_i = -2 Omega_i sum_j Omega_j grad_i W_ij: zero in the
-// interior, the particle's outward share of the body surface where the kernel is
-// truncated. The symmetric gradient splits exactly into
+// Surface vector of particle i, a_i = -2 Omega_i sum_j Omega_j grad_i W_ij (computed by
+// force_terms): zero in the interior, the particle's outward share of the body surface
+// where the kernel is truncated. The symmetric gradient splits exactly into
 //   -Omega_i G_i = -Omega_i sum_j Omega_j (p_j - p_i) grad_i W_ij + (p_i - p_ref) a_i,
 // an interior gradient term and the surface traction (p_i - p_ref) a_i.
-template <class X>
-inline void surface_vector(const PairList &L, int i, const X &x, Field omega, double a[3])
-{
-  a[0] = a[1] = a[2] = 0.0;
-  for (int m = L.first[i]; m < L.first[i + 1]; ++m) {
-    const int j = L.j[m];
-    const double w = omega[j] * L.g[m];
-    a[0] += w * (x[i][0] - x[j][0]);
-    a[1] += w * (x[i][1] - x[j][1]);
-    a[2] += w * (x[i][2] - x[j][2]);
-  }
-  const double f = -2.0 * omega[i];
-  a[0] *= f;
-  a[1] *= f;
-  a[2] *= f;
-}
 
 }  // namespace PoreSP
 

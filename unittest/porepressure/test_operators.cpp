@@ -200,6 +200,26 @@ TEST(Lattice3D, CorrectedDivergenceExactForAffineDisplacement)
         << "particle " << i;
 }
 
+// What the fix computes (force_terms: difference gradient + surface vector) is exactly
+// the symmetric gradient the tests above verify: -Omega G_sym = -Omega G_diff + (p - p_ref) a.
+TEST(Lattice3D, ForceTermsSplitTheSymmetricGradient)
+{
+  PackSetup s(9, 1.5, 3);
+  std::vector<double> p(s.lat.size());
+  for (int i = 0; i < s.lat.size(); ++i) p[i] = 1e5 + 3e7 * s.lat.x[i][0] - 1e7 * s.lat.x[i][2];
+  const double pref = 2e4;
+  for (int i = 0; i < s.lat.size(); ++i) {
+    double Gs[3], Gd[3], a[3];
+    gradient(s.L, i, s.lat.x, Field(s.omega.data()), Field(p.data()), pref, true, Gs);
+    force_terms(s.L, i, s.lat.x, Field(s.omega.data()), Field(p.data()), Gd, a);
+    for (int d = 0; d < 3; ++d) {
+      const double lhs = -s.omega[i] * Gs[d];
+      const double rhs = -s.omega[i] * Gd[d] + (p[i] - pref) * a[d];
+      EXPECT_NEAR(lhs, rhs, 1e-9 * (std::fabs(lhs) + 1e-6));
+    }
+  }
+}
+
 TEST(Lattice2D, SolidFractionGradientLaplacian)
 {
   PackSetup s(30, 1.5, 2);
