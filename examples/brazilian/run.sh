@@ -4,14 +4,8 @@
 # Usage: examples/brazilian/run.sh [workdir]   (default examples/brazilian/out; env LIGGGHTS, NP)
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
-REPO=$(cd "$HERE/../.." && pwd)
-W=${1:-$HERE/out}
-BIN=${LIGGGHTS:-$REPO/build/liggghts-poresp}
-NP=${NP:-2}
-MPIRUN="mpirun --oversubscribe"; [ "$(id -u)" = 0 ] && MPIRUN="$MPIRUN --allow-run-as-root"
-mkdir -p "$W" && cd "$W"
+source "$HERE/../specimen/rig_env.sh"
 /usr/bin/python3 "$REPO/examples/specimen/make_specimen.py" specimen.data --shape cylinder \
     --width 0.02 --height 0.01 --rmax 0.0007 --poly 0.1 --seed 1
-$MPIRUN -np "$NP" "$BIN" -in "$HERE/brazilian.in" -var D 0.02 -var t 0.01 -log log.lammps \
-    -screen screen.txt >/dev/null 2>&1 || { grep -h ERROR screen.txt log.lammps; exit 1; }
+run_deck "$HERE/brazilian.in" -var D 0.02 -var t 0.01
 D=0.02 /usr/bin/python3 "$HERE/plot_brazilian.py" log.lammps

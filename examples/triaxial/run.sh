@@ -1,17 +1,11 @@
 #!/bin/bash
 # examples/triaxial: make the specimen, run the triaxial deck on 2 ranks, plot. About 1-2 minutes on 2 cores.
 # Usage: examples/triaxial/run.sh [workdir]   (default examples/triaxial/out; env LIGGGHTS, NP)
+# prism 14 x 14 x 28 mm, r_max 0.7 mm, radii in [0.63, 0.7] mm: ~2300 grains
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
-REPO=$(cd "$HERE/../.." && pwd)
-W=${1:-$HERE/out}
-BIN=${LIGGGHTS:-$REPO/build/liggghts-poresp}
-NP=${NP:-2}
-MPIRUN="mpirun --oversubscribe"; [ "$(id -u)" = 0 ] && MPIRUN="$MPIRUN --allow-run-as-root"
-mkdir -p "$W" && cd "$W"
-# prism 14 x 14 x 28 mm, r_max 0.7 mm, radii in [0.63, 0.7] mm: ~2300 grains
+source "$HERE/../specimen/rig_env.sh"
 /usr/bin/python3 "$REPO/examples/specimen/make_specimen.py" specimen.data --shape prism \
     --width 0.014 --height 0.028 --rmax 0.0007 --poly 0.1 --seed 1
-$MPIRUN -np "$NP" "$BIN" -in "$HERE/triaxial.in" -log log.lammps -screen screen.txt >/dev/null 2>&1 ||
-  { grep -h ERROR screen.txt log.lammps; exit 1; }
+run_deck "$HERE/triaxial.in"
 /usr/bin/python3 "$HERE/plot_triaxial.py" log.lammps
