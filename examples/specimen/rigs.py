@@ -9,38 +9,22 @@ specimen widens), volumetric eps_v = eps_a + 2 eps_l; and the derived constants:
   nu     -d eps_l / d eps_a over the same window
   peak   largest (deviatoric) stress, and eps_a at the peak
 Needs /usr/bin/python3 with numpy and matplotlib (Debian: python3-matplotlib)."""
+import os
+import sys
+
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../unittest"))
+import poresp_io  # noqa: E402
 
 
 def thermo(path="log.lammps"):
-    cols, rows = None, []
-    lines = open(path, errors="replace").read().splitlines()
-    i = 0
-    while i < len(lines):
-        ln = lines[i].split()
-        if ln and ln[0] == "Step":
-            hdr = ln
-            cols = cols or hdr
-            i += 1
-            while i < len(lines):
-                p = lines[i].split()
-                try:
-                    vals = [float(v) for v in p]
-                except ValueError:
-                    break
-                if not p or len(vals) != len(hdr):
-                    break
-                if hdr == cols:
-                    rows.append(vals)
-                i += 1
-        i += 1
-    if cols is None:
-        raise SystemExit(f"no thermo output in {path}")
-    a = np.array(rows)
-    # a run boundary repeats its last step: keep the first of equal steps
-    _, keep = np.unique(a[:, 0], return_index=True)
-    a = a[np.sort(keep)]
-    return {c: a[:, k] for k, c in enumerate(cols)}
+    """Thermo columns of a log (the project's reader, unittest/poresp_io.py); a run boundary
+    repeats its last step, so the first of equal steps is kept."""
+    th = poresp_io.thermo(path)
+    _, keep = np.unique(th["Step"], return_index=True)
+    keep = np.sort(keep)
+    return {c: v[keep] for c, v in th.items()}
 
 
 def until_failure(th, key="stress", frac=0.3):
