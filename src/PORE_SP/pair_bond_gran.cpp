@@ -616,6 +616,29 @@ void PairBondGran::create_bonds()
   store_->bonds_created = 1;
 }
 
+// Force F (on b, -F on a) and torques of one pair, tag-ordered a < b, added to the owned
+// ones of the two atoms; the virial/energy tally is for the list's i, j (dx = x_i - x_j).
+void PairBondGran::apply_pair(int a, int b, int i, int j, const double F[3], const double Ta[3],
+                              const double Tb[3], double energy, double dx, double dy, double dz)
+{
+  const int nlocal = atom->nlocal;
+  double **f = atom->f, **torque = atom->torque;
+  if (a < nlocal)
+    for (int c = 0; c < 3; ++c) {
+      f[a][c] -= F[c];
+      torque[a][c] += Ta[c];
+    }
+  if (b < nlocal)
+    for (int c = 0; c < 3; ++c) {
+      f[b][c] += F[c];
+      torque[b][c] += Tb[c];
+    }
+  if (evflag) {
+    const double sgn = (i == b) ? 1.0 : -1.0;  // force on i
+    ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, sgn * F[0], sgn * F[1], sgn * F[2], dx, dy, dz);
+  }
+}
+
 void PairBondGran::compute(int eflag, int vflag)
 {
   if (eflag || vflag)
@@ -628,7 +651,7 @@ void PairBondGran::compute(int eflag, int vflag)
       ((create_step_ == -1) || (create_step_ >= 0 && step >= create_step_)))
     create_bonds();
 
-  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double *radius = atom->radius, *rmass = atom->rmass;
   int *type = atom->type, *tag = atom->tag;
   const int nlocal = atom->nlocal;
@@ -680,20 +703,7 @@ void PairBondGran::compute(int eflag, int vflag)
       if (cj) cj[C_STAMP] = stamp_;
 
       BondGran::torques(k, cr.F, zero3, Ta, Tb);
-      if (a < nlocal)
-        for (int c = 0; c < 3; ++c) {
-          f[a][c] -= cr.F[c];
-          torque[a][c] += Ta[c];
-        }
-      if (b < nlocal)
-        for (int c = 0; c < 3; ++c) {
-          f[b][c] += cr.F[c];
-          torque[b][c] += Tb[c];
-        }
-      if (evflag) {
-        const double s = (i == b) ? 1.0 : -1.0;  // force on i
-        ev_tally_xyz(i, j, nlocal, 0, cr.energy, 0.0, s * cr.F[0], s * cr.F[1], s * cr.F[2], dx, dy, dz);
-      }
+      apply_pair(a, b, i, j, cr.F, Ta, Tb, cr.energy, dx, dy, dz);
     }
   }
   // contacts not seen in this call (pair left the list, atom lost) are dropped
@@ -772,21 +782,8 @@ void PairBondGran::compute(int eflag, int vflag)
         dst[B_MT] = s.Mt;
       }
       BondGran::torques(k, br.F, br.M, Ta, Tb);
-      if (a < nlocal)
-        for (int c = 0; c < 3; ++c) {
-          f[a][c] -= br.F[c];
-          torque[a][c] += Ta[c];
-        }
-      if (b < nlocal)
-        for (int c = 0; c < 3; ++c) {
-          f[b][c] += br.F[c];
-          torque[b][c] += Tb[c];
-        }
-      if (evflag) {
-        const double sgn = (i == b) ? 1.0 : -1.0;
-        ev_tally_xyz(i, j, nlocal, 0, br.energy, 0.0, sgn * br.F[0], sgn * br.F[1], sgn * br.F[2],
-                     x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
-      }
+      apply_pair(a, b, i, j, br.F, Ta, Tb, br.energy, x[i][0] - x[j][0], x[i][1] - x[j][1],
+                 x[i][2] - x[j][2]);
       ++kk;
     }
   }

@@ -130,6 +130,8 @@ class PairBondGran : public Pair {
   int find_bond(int i, double tag);
   int find_contact(int i, double tag);
   double *add_contact(int i, double tag);
+  void apply_pair(int a, int b, int i, int j, const double F[3], const double Ta[3], const double Tb[3],
+                  double energy, double dx, double dy, double dz);
   void remove_bond(int i, int k);
   void remove_contact(int i, int k);
   double number(const char *kw, const char *val);
