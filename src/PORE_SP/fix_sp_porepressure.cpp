@@ -37,6 +37,7 @@
 #include "fix_sp_wall_servo.h"
 #include "variable.h"
 
+#include "sp_args.h"
 #include "sp_operators.h"
 #include "sp_poro.h"
 
@@ -262,10 +263,8 @@ int FixSPPorePressure::setmask()
 // only say "Expected floating point parameter").
 double FixSPPorePressure::number(const char *kw, const char *val)
 {
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(val, &end);
-  if (end == val || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+  double v = 0.0;
+  if (!PoreSP::parse_number(val, v)) {
     char msg[256];
     snprintf(msg, sizeof(msg), "Fix sp/porepressure: keyword '%s' expects a number, got '%s'", kw, val);
     error->all(FLERR, msg);
@@ -275,15 +274,14 @@ double FixSPPorePressure::number(const char *kw, const char *val)
 
 int FixSPPorePressure::positive_int(const char *kw, const char *val)
 {
-  char *end = NULL;
-  long v = strtol(val, &end, 10);
-  if (end == val || *end != '\0' || v < 1 || v > 1000000000L) {
+  int v = 0;
+  if (!PoreSP::parse_positive_int(val, v)) {
     char msg[256];
     snprintf(msg, sizeof(msg), "Fix sp/porepressure: keyword '%s' expects a positive integer, got '%s'",
              kw, val);
     error->all(FLERR, msg);
   }
-  return static_cast<int>(v);
+  return v;
 }
 
 int FixSPPorePressure::group_bit(const char *kw, const char *name)

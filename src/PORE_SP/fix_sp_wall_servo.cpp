@@ -13,6 +13,7 @@
    broadcast), and it goes into restart files. */
 
 #include "fix_sp_wall_servo.h"
+#include "sp_args.h"
 
 #include <cerrno>
 #include <cmath>
@@ -174,10 +175,8 @@ int FixSPWallServo::setmask()
 // Parse a number and name the keyword when it is not one.
 double FixSPWallServo::number(const char *kw, const char *val)
 {
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(val, &end);
-  if (end == val || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+  double v = 0.0;
+  if (!PoreSP::parse_number(val, v)) {
     char msg[512];
     snprintf(msg, sizeof(msg), "Fix sp/wall/servo: keyword '%s' expects a number, got '%s'", kw, val);
     error->all(FLERR, msg);

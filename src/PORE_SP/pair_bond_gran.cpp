@@ -2,6 +2,7 @@
    See pair_bond_gran.h for where the state lives and doc/pair_bond_gran.md. */
 
 #include "pair_bond_gran.h"
+#include "sp_args.h"
 
 #include <mpi.h>
 #include <cmath>
@@ -266,9 +267,8 @@ void PairBondGran::allocate()
 
 double PairBondGran::number(const char *kw, const char *val)
 {
-  char *end = NULL;
-  const double v = strtod(val, &end);
-  if (end == val || *end != '\0' || !std::isfinite(v)) {
+  double v = 0.0;
+  if (!PoreSP::parse_number(val, v)) {
     char msg[256];
     snprintf(msg, sizeof(msg), "Pair bond/gran: keyword '%s' needs a number, got '%s'", kw, val);
     error->all(FLERR, msg);

@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "sp_args.h"
 #include "sp_operators.h"
 #include "sp_poro.h"
 
@@ -242,6 +243,19 @@ TEST(Lattice2D, SolidFractionGradientLaplacian)
     ++n;
   }
   EXPECT_GT(n, 0);
+}
+
+TEST(Args, StrictNumbers)
+{
+  double v;
+  int k;
+  EXPECT_TRUE(parse_number("1e5", v));
+  EXPECT_EQ(v, 1e5);
+  EXPECT_TRUE(parse_number("-2.5", v));
+  for (const char *bad : {"", "1e5x", "abc", "nan", "inf", "1e999"}) EXPECT_FALSE(parse_number(bad, v)) << bad;
+  EXPECT_TRUE(parse_positive_int("10", k));
+  EXPECT_EQ(k, 10);
+  for (const char *bad : {"0", "-3", "2.5", "x", ""}) EXPECT_FALSE(parse_positive_int(bad, k)) << bad;
 }
 
 TEST(Physics, PorosityAndPermeability)
