@@ -18,7 +18,7 @@ from terzaghi_case import Case  # noqa: E402
 c = Case(f"{out}/drained", f"{out}/coupled")
 t = c.t
 fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 5))
-steps = sorted(int(s) for s in t["Step"] if int(s) % 1000 == 0 and s > c.step0)
+steps = sorted(int(s) for s in t["Step"] if s > c.step0 and os.path.exists(f"{out}/coupled/prof.{int(s)}.txt"))
 for Tt, col in zip((0.05, 0.2, 0.5), ("C0", "C1", "C2")):
     st = min(steps, key=lambda s: abs(c.T(s) - Tt))
     T = c.T(st)

@@ -7,7 +7,7 @@ import numpy as np
 import poresp_io as io
 
 # the parameters of load.in
-Q, KF, K, MU, DT = 2e4, 2e5, 3e-12, 1e-3, 2e-6
+Q, KF, K, MU, DT, NRAMP = 2e4, 2e5, 3e-12, 1e-3, 2e-6, 500
 
 
 class Case:
@@ -18,37 +18,58 @@ class Case:
         # drained oedometric modulus from the platen travel (same measure as the settlement)
         self.M = Q / ((d[self.zc][0] - d[self.zc][-1]) / self.H0)
         self.t = io.thermo(f"{coupled_dir}/log.lammps")
+        self.K = K
+        with open(f"{coupled_dir}/log.lammps", errors="replace") as fh:  # the permeability the deck used
+            for line in fh:
+                w = line.split()
+                if "sp/porepressure" in w and "permeability" in w:
+                    try:  # the echo before variable substitution shows ${perm}
+                        self.K = float(w[w.index("permeability") + 1])
+                        break
+                    except ValueError:
+                        continue
         self.n = self.t[[c for c in self.t if c.endswith("pp[6]")][0]][0]
         self.step0 = int(self.t["Step"][0])
-        first = io.dump(f"{coupled_dir}/prof.{self.step0}.txt")
-        # drainage boundary: mean height of the drained layer at the load step;
+        # drainage boundary: the porous platen (drained_wall), its plane at the load step;
         # impermeable base: the base wall at z = 0 (the kernel is truncated there)
-        self.z_drain = float(np.mean(first["z"][first["z"] > first["z"].max() - 0.0008]))
+        self.z_drain = self.t[self.zc][0]
         self.z_base = 0.0
         self.H = self.z_drain - self.z_base
-        self.cv = (K / MU) / (1.0 / self.M + self.n / KF)
+        self.cv = (self.K / MU) / (1.0 / self.M + self.n / KF)
         self.p0 = Q * (1.0 / self.M) / (1.0 / self.M + self.n / KF)
+        self.Tr = self.T(self.step0 + NRAMP)
 
     def T(self, step):
-        return self.cv * (step - self.step0) * DT / self.H ** 2
+        return self.cv * (np.asarray(step) - self.step0) * DT / self.H ** 2
+
+    def _ramp(self, a, T):
+        """Mode a of the step solution, exp(-a^2 T / 4), superposed over the linear load
+        ramp 0 <= tau <= Tr (Duhamel): the mean of exp(-a^2 (T - tau) / 4) over the part
+        of the ramp applied by T, times the load fraction applied."""
+        if self.Tr <= 0.0:
+            return math.exp(-a * a * T / 4)
+        T1 = min(T, self.Tr)
+        return (math.exp(-a * a * (T - T1) / 4) - math.exp(-a * a * T / 4)) / (a * a * self.Tr / 4)
+
+    def load_fraction(self, T):
+        return 1.0 if self.Tr <= 0.0 else min(1.0, T / self.Tr)
 
     def pressure(self, depth, T):
         """p(depth, T), depth below the drainage boundary (array)."""
         depth = np.asarray(depth, dtype=float)
         s = np.zeros_like(depth)
-        for m in range(100):
+        for m in range(200):
             a = (2 * m + 1) * math.pi
-            s += 4 * self.p0 / a * np.sin(a * depth / (2 * self.H)) * math.exp(-a * a * T / 4)
+            s += 4 * self.p0 / a * np.sin(a * depth / (2 * self.H)) * self._ramp(a, T)
         return np.where(depth > 0, s, 0.0)
 
-    @staticmethod
-    def degree(T):
-        return 1 - sum(8 / ((2 * m + 1) * math.pi) ** 2 * math.exp(-((2 * m + 1) * math.pi) ** 2 * T / 4)
-                       for m in range(200))
+    def undissipated(self, T):
+        """Mean pressure over the column / p0 (1 - U(T) for the step load)."""
+        return sum(8 / ((2 * m + 1) * math.pi) ** 2 * self._ramp((2 * m + 1) * math.pi, T) for m in range(400))
 
     def settlement(self, T):
-        """s = H0/M (q - p0 (1 - U(T))): skeleton strain of the measured M."""
-        return self.H0 / self.M * (Q - self.p0 * (1 - self.degree(T)))
+        """s = (H0 q(T) - H mean(p)) / M: skeleton strain of the measured M."""
+        return (self.H0 * Q * self.load_fraction(T) - self.H * self.p0 * self.undissipated(T)) / self.M
 
     def layer_means(self, dump, width=1e-3):
         """(z, p) means over horizontal slabs of the given width with >= 10 particles."""

@@ -183,6 +183,16 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       else if (strcmp(arg[iarg + 1], "difference") == 0) symmetric_gradient_ = 0;
       else error->all(FLERR, "Fix sp/porepressure: gradient must be symmetric or difference");
       iarg += 2;
+    } else if (strcmp(kw, "drained_wall") == 0) {
+      need(2);
+      DrainedWall d;
+      d.id = arg[iarg + 1];
+      d.wall = NULL;
+      d.value = 0.0;
+      if (strncmp(arg[iarg + 2], "v_", 2) == 0) d.var = arg[iarg + 2] + 2;
+      else d.value = number(kw, arg[iarg + 2]);
+      drained_walls_.push_back(d);
+      iarg += 3;
     } else if (strcmp(kw, "wall") == 0) {
       need(1);
       wall_ids_.push_back(arg[iarg + 1]);
@@ -333,6 +343,25 @@ void FixSPPorePressure::init()
       error->all(FLERR, msg);
     }
     walls_.push_back(w);
+  }
+  for (size_t k = 0; k < drained_walls_.size(); ++k) {
+    DrainedWall &d = drained_walls_[k];
+    const int ifix = modify->find_fix(d.id.c_str());
+    d.wall = (ifix >= 0) ? dynamic_cast<FixSPWallServo *>(modify->fix[ifix]) : NULL;
+    if (!d.wall) {
+      char msg[256];
+      snprintf(msg, sizeof(msg), "Fix sp/porepressure: drained_wall '%s' is not a fix sp/wall/servo", d.id.c_str());
+      error->all(FLERR, msg);
+    }
+    if (!d.var.empty()) {
+      int iv = input->variable->find(const_cast<char *>(d.var.c_str()));
+      if (iv < 0 || !input->variable->equalstyle(iv)) {
+        char msg[256];
+        snprintf(msg, sizeof(msg), "Fix sp/porepressure: drained_wall pressure v_%s is not an equal-style variable",
+                 d.var.c_str());
+        error->all(FLERR, msg);
+      }
+    }
   }
   if (wall_prev_.size() != walls_.size()) {
     wall_prev_.resize(walls_.size());
@@ -623,10 +652,10 @@ void FixSPPorePressure::initialize_new_atoms()
   forward(STAGE_OMEGA_KAPPA);
 }
 
-double FixSPPorePressure::drained_value(const Drained &d)
+double FixSPPorePressure::drained_value(const std::string &var, double value)
 {
-  if (d.var.empty()) return d.value;
-  int iv = input->variable->find(const_cast<char *>(d.var.c_str()));
+  if (var.empty()) return value;
+  int iv = input->variable->find(const_cast<char *>(var.c_str()));
   return input->variable->compute_equal(iv);
 }
 
@@ -637,7 +666,7 @@ void FixSPPorePressure::enforce_pressure_bounds()
   const int *mask = atom->mask;
   double **s = store_;
   for (size_t k = 0; k < drained_.size(); ++k) {
-    const double pb = drained_value(drained_[k]);
+    const double pb = drained_value(drained_[k].var, drained_[k].value);
     for (int i = 0; i < nlocal; ++i)
       if ((mask[i] & groupbit) && (mask[i] & drained_[k].bit)) s[i][COL_P] = pb;
   }
@@ -665,10 +694,24 @@ void FixSPPorePressure::diffuse(double dt_total)
   for (size_t k = 0; k < drained_.size(); ++k) heldbits |= drained_[k].bit;
   free_.assign(nlocal, 0);
   for (int i = 0; i < nlocal; ++i) free_[i] = (mask[i] & groupbit) && !(mask[i] & heldbits);
+  // drained walls: pressure and plane of each at this update
+  std::vector<double> wall_p(drained_walls_.size());
+  for (size_t k = 0; k < drained_walls_.size(); ++k)
+    wall_p[k] = drained_value(drained_walls_[k].var, drained_walls_[k].value);
+  img_.clear();
+  img_seg_.clear();
+  double **x = atom->x;
   double diag_max = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     if (!free_[i]) continue;
-    const double diag = PoreSP::diffusion_row(pairs_, i, omega, kappa, ss_[i], eta2_, coef);
+    double diag = PoreSP::diffusion_row(pairs_, i, omega, kappa, ss_[i], eta2_, coef);
+    for (size_t k = 0; k < drained_walls_.size(); ++k) {
+      const int begin = static_cast<int>(img_.size());
+      diag += PoreSP::dirichlet_row(pairs_, i, x, omega, kappa, ss_[i], eta2_, kernel_,
+                                    drained_walls_[k].wall->axis(), drained_walls_[k].wall->position(), img_);
+      const int end = static_cast<int>(img_.size());
+      if (end > begin) img_seg_.push_back(ImageSeg{i, begin, end, wall_p[k]});
+    }
     diag_max = std::max(diag_max, diag);
   }
   double diag_all = 0.0;
@@ -703,6 +746,10 @@ void FixSPPorePressure::diffuse(double dt_total)
       if (!free_[i]) continue;
       const double acc = PoreSP::apply_row(pairs_, i, coef, pf);
       lap_[i] = acc;
+    }
+    for (size_t k = 0; k < img_seg_.size(); ++k) {
+      const ImageSeg &g = img_seg_[k];
+      lap_[g.i] += PoreSP::apply_images(img_.data() + g.begin, g.end - g.begin, g.i, pf, g.pw);
     }
     for (int i = 0; i < nlocal; ++i)
       if (free_[i]) s[i][COL_P] += dts * lap_[i];

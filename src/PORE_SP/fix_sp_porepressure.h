@@ -91,6 +91,12 @@ class FixSPPorePressure : public Fix {
   std::vector<std::string> wall_ids_;   // sp/wall/servo fixes mirrored by the strain measure
   std::vector<class FixSPWallServo *> walls_;
   std::vector<double> wall_prev_;       // wall positions at the last update
+  // drained (porous) walls: sp/wall/servo planes held at a pore pressure (Dirichlet)
+  struct DrainedWall { std::string id; class FixSPWallServo *wall; double value; std::string var; };
+  std::vector<DrainedWall> drained_walls_;
+  struct ImageSeg { int i, begin, end; double pw; };
+  std::vector<PoreSP::ImageTerm> img_;  // image terms of the drained walls (scratch)
+  std::vector<ImageSeg> img_seg_;
 
   // ---- derived ----
   PoreSP::Kernel kernel_;
@@ -137,7 +143,7 @@ class FixSPPorePressure : public Fix {
   void update_pressure();
   void volumetric_strain(double dtc);
   void compute_stats();
-  double drained_value(const Drained &d);
+  double drained_value(const std::string &var, double value);
   void stability_report();
   void log_line(const char *msg);
   PoreSP::Field column(int c) const;

@@ -54,6 +54,62 @@ inline double apply_row(const PairList &L, int i, const double *coef, Field p)
   return acc;
 }
 
+// A drained (porous) wall for the diffusion: the plane coordinate pos along axis is
+// held at pore pressure p_w (Dirichlet), as a porous platen or filter stone is in the
+// laboratory. Why images and not a held particle layer: a layer of particles held at
+// p_w puts the drainage boundary at the rough, grain-sized band of their centres,
+// which the continuum answer cannot locate to better than a grain (measured on the
+// Terzaghi column: the band drains like a boundary about half a grain lower than the
+// layer's mean height). Here each neighbour j of a particle i near the plane (and i
+// itself) has a mirror image j' across the plane carrying the antisymmetric value
+// p_j' = 2 p_w - p_j (Morris et al. 1997's mirror construction for a Dirichlet
+// value), so a field linear in the wall normal continues through the wall unchanged
+// and p = p_w on the plane. The images of a particle on the same side as i are never
+// closer than the particle itself, so i's pair list holds every j whose image can be
+// in the support.
+// dirichlet_row appends (j, c') per image in the support, with
+//   c' = Omega_j kappa_ij lap(|x_i - x_j'|) / S_s,i,
+// and returns sum c' (to be added to the diagonal: the explicit step limit of the row
+// stays dt <= 1/diag, since the image terms' absolute weights sum to the same c').
+struct ImageTerm {
+  int j;
+  double c;
+};
+
+template <class X, class Out>
+inline double dirichlet_row(const PairList &L, int i, const X &x, Field omega, Field kappa, double Ss_i,
+                            double eta2, const Kernel &kern, int axis, double pos, Out &out)
+{
+  const double R = kern.support();
+  const double di = x[i][axis] - pos;
+  if (std::fabs(di) >= R) return 0.0;
+  const double ki = kappa[i];
+  double diag = 0.0;
+  for (int m = L.first[i] - 1; m < L.first[i + 1]; ++m) {
+    const int j = (m < L.first[i]) ? i : L.j[m];  // the particle's own image first
+    double r2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double xj = (d == axis) ? 2.0 * pos - x[j][d] : x[j][d];
+      r2 += (x[i][d] - xj) * (x[i][d] - xj);
+    }
+    if (r2 >= R * R || r2 <= 0.0) continue;
+    const double r = std::sqrt(r2);
+    const double c = omega[j] * harmonic(ki, kappa[j]) * laplacian_weight(kern.dWdr(r) / r, r2, eta2) / Ss_i;
+    if (c == 0.0) continue;
+    out.push_back(ImageTerm{j, c});
+    diag += c;
+  }
+  return diag;
+}
+
+// The image terms of row i: sum c' (p_j' - p_i) = sum c' (2 p_w - p_j - p_i).
+inline double apply_images(const ImageTerm *t, int n, int i, Field p, double p_w)
+{
+  double acc = 0.0;
+  for (int k = 0; k < n; ++k) acc += t[k].c * (2.0 * p_w - p[t[k].j] - p[i]);
+  return acc;
+}
+
 // Pressure gradient at i (PHYSICS 3).
 //   symmetric:  G_i = sum_j Omega_j [(p_j - p_ref) + (p_i - p_ref)] grad_i W_ij
 //   difference: G_i = sum_j Omega_j (p_j - p_i) grad_i W_ij

@@ -22,6 +22,20 @@ foreach(np 2 4)
                        ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
 endforeach()
 
+# The same diffusion in a 'dimension 2' deck (2D kernels, disc areas), 1 and 2 ranks.
+foreach(np 1 2)
+  poresp_deck_test(NAME pp_diffusion2d_np${np} DECK ${EX}/diffusion/diffusion2d.in NP ${np}
+                   CHECK check_diffusion.py)
+  set_tests_properties(pp_diffusion2d_np${np} PROPERTIES FIXTURES_SETUP diffusion2d_np${np})
+endforeach()
+add_test(NAME pp_diffusion2d_mpi_np2
+         COMMAND ${PORESP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py
+                 ${CASES}/pp_diffusion2d_np1 dump.400.txt 1e-10 f_pp[1] f_pp[2] f_pp[3]
+         WORKING_DIRECTORY ${CASES}/pp_diffusion2d_np2)
+set_tests_properties(pp_diffusion2d_mpi_np2 PROPERTIES
+                     FIXTURES_REQUIRED "diffusion2d_np1;diffusion2d_np2"
+                     ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
+
 # Confined pack (six sp/wall/servo walls): prepared once, then drained reference runs
 # and coupled runs that read its restart file.
 poresp_deck_test(NAME pp_box_prep DECK box_prep.in FILES ${EX}/terzaghi/materials.inc box_walls.inc)
@@ -58,10 +72,11 @@ poresp_deck_test(NAME pp_oedo_drained DECK ${EX}/terzaghi/load.in VARS coupled=0
 set_tests_properties(pp_oedo_drained PROPERTIES FIXTURES_REQUIRED oedo_pack FIXTURES_SETUP oedo_M)
 poresp_deck_test(NAME pp_terzaghi DECK ${EX}/terzaghi/load.in VARS coupled=1 nrun=32000
                  FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep/oedo.restart
-                 CHECK check_terzaghi.py CHECK_ARGS ${CASES}/pp_oedo_drained 0.07 0.07)
-# The specification asks 3% for both; measured 2.5-5.0% of p0 (profile) and 5.9/4.1/2.0%
-# of the final settlement at T = 0.05/0.2/0.5. 7% guards the current accuracy; the
-# specification is not met yet (see the closing notes and the doc's Restrictions).
+                 CHECK check_terzaghi.py CHECK_ARGS ${CASES}/pp_oedo_drained 0.05 0.05)
+# Porous top platen (drained_wall), preloaded pack, ramped load with the Duhamel answer.
+# The specification asks 3% for both; measured 4.4/3.1/2.9% of p0 (profile) and
+# 4.0/3.5/2.5% of the final settlement at T = 0.05/0.2/0.5. 5% guards the current
+# accuracy; the specification is not met (see the doc's Restrictions for what remains).
 set_tests_properties(pp_terzaghi PROPERTIES FIXTURES_REQUIRED "oedo_pack;oedo_M")
 
 # Restart in the middle of the diffusion run, on 1 and 2 ranks
@@ -96,6 +111,8 @@ pp_error(pinit_var "n0 0.1 permeability 1e-15 p_init v_nosuch" "p_init v_nosuch 
 pp_error(drained_var "n0 0.1 permeability 1e-15 drained all v_vx" "drained pressure v_vx is not an equal-style")
 pp_error(strain "n0 0.1 permeability 1e-15 strain foo" "strain must be divergence or solid_fraction")
 pp_error(wall "n0 0.1 permeability 1e-15 wall m1" "wall 'm1' is not a fix sp/wall/servo")
+pp_error(drained_wall "n0 0.1 permeability 1e-15 drained_wall m1 0" "drained_wall 'm1' is not a fix sp/wall/servo")
+pp_error(drained_wall_value "n0 0.1 permeability 1e-15 drained_wall m1" "keyword 'drained_wall' needs 2 value")
 poresp_deck_test(NAME pp_error_atom_style DECK bad_input.in NP 1
                  VARS astyle=atomic "args=n0 0.1 permeability 1e-15"
                  CHECK ${ERRCHECK} CHECK_ARGS --expect-error "requires an atom style with per-particle" TIMEOUT 60)

@@ -17,7 +17,7 @@ stol = float(sys.argv[3]) if len(sys.argv) > 3 else 0.03
 c = Case(sys.argv[1], ".")
 print(f"M = {c.M:.4e} Pa  n = {c.n:.4f}  H = {c.H*1e3:.2f} mm  c_v = {c.cv:.4e} m^2/s  p0 = {c.p0:.1f} Pa")
 t = c.t
-steps = sorted(int(s) for s in t["Step"] if int(s) % 1000 == 0 and s > c.step0)
+steps = sorted(int(s) for s in t["Step"] if s > c.step0 and os.path.exists(f"prof.{int(s)}.txt"))
 s_final = c.H0 * Q / c.M
 ok = True
 for Tt in (0.05, 0.2, 0.5):

@@ -125,6 +125,50 @@ TEST(Lattice3D, LaplacianOfQuadraticAndLinear)
   }
 }
 
+// Drained wall (dirichlet_row / apply_images): with the plane half a spacing below the
+// bottom layer, real particles and their antisymmetric images form one unbroken lattice,
+// so a field linear in z with p = p_w on the plane has zero Laplacian also next to the
+// wall, exactly (uniform Omega: the property is the geometry's). Without the images the
+// truncated kernel is a no-flux face and the same field gives a non-zero Laplacian.
+// A uniform p above p_w drains into the wall (negative rate), at a rate
+// that does not depend on the offset of the plane along it.
+TEST(Lattice3D, DrainedWallImagesContinueLinearField)
+{
+  PackSetup s(14, 1.5, 3);
+  const double a = s.lat.a, zw = -0.5 * a, pw = 3.0e3, G = 2.0e5;
+  const int n = s.lat.size();
+  std::vector<double> om(n, a * a * a), one(n, 1.0), p(n), pu(n, pw + 100.0), coef(s.L.size());
+  for (int i = 0; i < n; ++i) p[i] = pw + G * (s.lat.x[i][2] - zw);
+  const double eta2 = eta2_factor() * s.k.h * s.k.h;
+  int tested = 0;
+  for (int i = 0; i < n; ++i) {
+    const int cx = static_cast<int>(std::lround(s.lat.x[i][0] / a));
+    const int cy = static_cast<int>(std::lround(s.lat.x[i][1] / a));
+    const int cz = static_cast<int>(std::lround(s.lat.x[i][2] / a));
+    const int L = s.layers();
+    if (cx < L || cx > 13 - L || cy < L || cy > 13 - L || (cz + 0.5) * a >= s.k.support()) continue;
+    const double diag = diffusion_row(s.L, i, Field(om.data()), Field(one.data()), 1.0, eta2, coef.data());
+    const double lap_real = apply_row(s.L, i, coef.data(), Field(p.data()));
+    std::vector<ImageTerm> img;
+    const double dimg = dirichlet_row(s.L, i, s.lat.x, Field(om.data()), Field(one.data()), 1.0, eta2, s.k, 2, zw, img);
+    const double lap = lap_real + apply_images(img.data(), static_cast<int>(img.size()), i, Field(p.data()), pw);
+    const double scale = (diag + dimg) * G * a;  // size of one term
+    if (cz == 0) ASSERT_GT(dimg, 0.0) << "particle " << i;
+    EXPECT_NEAR(lap / scale, 0.0, 1e-12) << "particle " << i << " layer " << cz;
+    if (cz == 0) EXPECT_GT(std::fabs(lap_real) / scale, 0.05) << "truncated kernel should not see the wall";
+    // uniform excess over p_w: only the images act, and they drain
+    const double lu = apply_row(s.L, i, coef.data(), Field(pu.data())) +
+                      apply_images(img.data(), static_cast<int>(img.size()), i, Field(pu.data()), pw);
+    EXPECT_NEAR(lu, -2.0 * 100.0 * dimg, 1e-9 * 200.0 * (diag + dimg));
+    ++tested;
+  }
+  EXPECT_GT(tested, 10);
+  // far from the plane: no image terms
+  std::vector<ImageTerm> none;
+  EXPECT_EQ(dirichlet_row(s.L, 0, s.lat.x, Field(om.data()), Field(one.data()), 1.0, eta2, s.k, 2, zw - 10 * a, none), 0.0);
+  EXPECT_TRUE(none.empty());
+}
+
 TEST(Lattice3D, DiffusionConservesFluidVolume)
 {
   PackSetup s(10, 1.5, 3);
