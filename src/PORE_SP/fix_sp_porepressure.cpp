@@ -368,6 +368,12 @@ void FixSPPorePressure::init()
     for (size_t k = 0; k < walls_.size(); ++k) wall_prev_[k] = walls_[k]->position();
   }
 
+  // measured: with the difference gradient the force does not see the drained wall that
+  // the diffusion sees, and a loaded column then oscillates with growing amplitude
+  if (!drained_walls_.empty() && !symmetric_gradient_ && comm->me == 0)
+    error->warning(FLERR, "Fix sp/porepressure: 'gradient difference' with 'drained_wall' was seen to go "
+                          "unstable in a loaded column; use the default 'gradient symmetric'");
+
   compute_smoothing_length();
 
   // The kernel needs ghosts out to 2h, and they must stay valid while atoms move up
@@ -1029,14 +1035,18 @@ int FixSPPorePressure::maxsize_restart() { return NCOL + 1; }
 
 // Global restart: the smoothing length in use, the step of the last update and the
 // parameters whose change would silently invalidate the stored state.
+// Global restart record: h, last update step, n0, every, kernel, then the number of
+// strain-measure walls and their positions at the last update (the wall images displace
+// by the wall's travel since then, so the first update after a restart needs them).
 void FixSPPorePressure::write_restart(FILE *fp)
 {
-  double list[5] = {h_, static_cast<double>(last_update_), n0_, static_cast<double>(nevery_),
-                    static_cast<double>(kernel_type_)};
+  std::vector<double> list = {h_, static_cast<double>(last_update_), n0_, static_cast<double>(nevery_),
+                              static_cast<double>(kernel_type_), static_cast<double>(wall_prev_.size())};
+  list.insert(list.end(), wall_prev_.begin(), wall_prev_.end());
   if (comm->me == 0) {
-    int size = 5 * sizeof(double);
+    int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 5, fp);
+    fwrite(list.data(), sizeof(double), list.size(), fp);
   }
 }
 
@@ -1051,6 +1061,9 @@ void FixSPPorePressure::restart(char *buf)
                           "keep their reference, new ones use the deck's n0");
   if (static_cast<int>(list[4]) != static_cast<int>(kernel_type_))
     error->all(FLERR, "Fix sp/porepressure: kernel differs from the one in the restart file");
+  // wall positions at the last update; init() keeps them if the deck names as many walls
+  const int nw = static_cast<int>(list[5]);
+  wall_prev_.assign(list + 6, list + 6 + nw);
   forces_valid_ = true;
 }
 

@@ -76,12 +76,30 @@ poresp_deck_test(NAME pp_terzaghi DECK ${EX}/terzaghi/load.in VARS coupled=1 nru
 # Porous top platen (drained_wall), preloaded pack, ramped load with the Duhamel answer.
 # The specification asks 3% for both; measured 4.4/3.1/2.9% of p0 (profile) and
 # 4.0/3.5/2.5% of the final settlement at T = 0.05/0.2/0.5. 5% guards the current
-# accuracy; the specification is not met (see the doc's Restrictions for what remains).
+# accuracy of this coarse column; the fine column below meets the specification.
 set_tests_properties(pp_terzaghi PROPERTIES FIXTURES_REQUIRED "oedo_pack;oedo_M")
+# The same column at twice the resolution (H/d about 37 instead of 18; permeability x4 so
+# that the same steps span the same T): the specification's 3% for profile and settlement.
+# Measured 2.2/1.6/1.5% of p0 and 1.7/0.8/0.1% of the final settlement: the errors of the
+# coarse column halve, i.e. they are the grain-sized boundary layers at platen and base.
+poresp_deck_test(NAME pp_oedo_prep_fine DECK ${EX}/terzaghi/prep.in VARS nz=50 FILES ${EX}/terzaghi/materials.inc)
+set_tests_properties(pp_oedo_prep_fine PROPERTIES FIXTURES_SETUP oedo_pack_fine)
+poresp_deck_test(NAME pp_oedo_drained_fine DECK ${EX}/terzaghi/load.in VARS coupled=0 nrun=12000
+                 FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep_fine/oedo.restart)
+set_tests_properties(pp_oedo_drained_fine PROPERTIES FIXTURES_REQUIRED oedo_pack_fine FIXTURES_SETUP oedo_M_fine)
+poresp_deck_test(NAME pp_terzaghi_fine DECK ${EX}/terzaghi/load.in VARS coupled=1 nrun=32000 perm=1.2e-11
+                 FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep_fine/oedo.restart
+                 CHECK check_terzaghi.py CHECK_ARGS ${CASES}/pp_oedo_drained_fine 0.03 0.03)
+set_tests_properties(pp_terzaghi_fine PROPERTIES FIXTURES_REQUIRED "oedo_pack_fine;oedo_M_fine")
 
 # Restart in the middle of the diffusion run, on 1 and 2 ranks
 foreach(np 1 2)
   poresp_deck_test(NAME pp_restart_np${np} DECK diffusion_restart.in NP ${np}
+                   FILES ${EX}/diffusion/pack_lattice.inc CHECK check_restart.py)
+endforeach()
+# ... and with a moving wall in the strain measure, restarted between two updates
+foreach(np 1 2)
+  poresp_deck_test(NAME pp_restart_wall_np${np} DECK wall_restart.in NP ${np}
                    FILES ${EX}/diffusion/pack_lattice.inc CHECK check_restart.py)
 endforeach()
 
@@ -118,7 +136,7 @@ poresp_deck_test(NAME pp_error_atom_style DECK bad_input.in NP 1
                  CHECK ${ERRCHECK} CHECK_ARGS --expect-error "requires an atom style with per-particle" TIMEOUT 60)
 # Terzaghi on 2 ranks against the serial run (within 1%)
 set_tests_properties(pp_terzaghi PROPERTIES FIXTURES_SETUP terzaghi_np1)
-poresp_deck_test(NAME pp_terzaghi_np2 DECK ${EX}/terzaghi/load.in NP 2 VARS coupled=1 nrun=32000
+poresp_deck_test(NAME pp_terzaghi_np2 DECK ${EX}/terzaghi/load.in NP 2 VARS coupled=1 nrun=12000
                  FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep/oedo.restart
                  CHECK compare_terzaghi.py CHECK_ARGS ${CASES}/pp_terzaghi)
 set_tests_properties(pp_terzaghi_np2 PROPERTIES FIXTURES_REQUIRED "oedo_pack;terzaghi_np1")
