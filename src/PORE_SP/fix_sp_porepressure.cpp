@@ -491,8 +491,6 @@ void FixSPPorePressure::volumetric_strain(double dtc)
     }
     forward(STAGE_DISP);
   }
-  const PoreSP::Field omega = column(COL_OMEGA);
-  auto disp = [s](int j, int d) { return s[j][COL_DX + d]; };
   std::vector<PoreSP::Plane> planes(walls_.size());
   for (size_t k = 0; k < walls_.size(); ++k) {
     planes[k].axis = walls_[k]->axis();
@@ -500,14 +498,22 @@ void FixSPPorePressure::volumetric_strain(double dtc)
     planes[k].du = planes[k].pos - wall_prev_[k];
     wall_prev_[k] = planes[k].pos;
   }
+  // one sweep: the corrected divergence and, for diffuse(), the diagonal of the
+  // diffusion rows (times kappa_ij first, when the permeability varies)
+  div_.resize(nlocal);
+  diag_.resize(nlocal);
+  divacc_.resize(strain_divergence_ ? 15 * static_cast<size_t>(nlocal) : 0);
+  PoreSP::half_divergence_diag(pairs_, xs_.data(), om_.data(), u_.data(), dim_, planes.data(),
+                               static_cast<int>(planes.size()), kernel_, kozeny_ ? kap_.data() : NULL,
+                               ss_.data(), divacc_.data(), strain_divergence_ ? div_.data() : NULL,
+                               diag_.data());
   double deps_max = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double lnS = std::log(s[i][COL_S]);
     double deps;
     if (strain_divergence_) {
-      deps = PoreSP::corrected_divergence(pairs_, i, x, omega, disp, dim_, planes.data(),
-                                          static_cast<int>(planes.size()), &kernel_);
+      deps = div_[i];
       const double n = 1.0 - (1.0 - s[i][COL_N]) * std::exp(-deps);
       s[i][COL_N] = std::min(std::max(n, n_min_), n_max_);
     } else {
@@ -544,26 +550,34 @@ void FixSPPorePressure::refresh_geometry(bool force_rebuild)
   const double *radius = atom->radius;
   const int *mask = atom->mask;
 
+  xs_.resize(3 * static_cast<size_t>(nall));
+  for (int i = 0; i < nall; ++i)
+    for (int d = 0; d < 3; ++d) xs_[3 * i + d] = x[i][d];
   if (force_rebuild || !list_valid_ || neighbor->lastcall != list_lastcall_) {
     active_.resize(nall);
     for (int i = 0; i < nall; ++i) active_[i] = (mask[i] & groupbit) ? 1 : 0;
-    pairs_.build(nlocal, nall, x, active_.data(), kernel_.support() + neighbor->skin);
+    pairs_.build(nlocal, nall, xs_.data(), active_.data(), kernel_.support() + neighbor->skin);
     list_lastcall_ = neighbor->lastcall;
     list_valid_ = true;
   }
-  pairs_.update_geometry(x, kernel_);
 
   vol_.resize(nall);
   for (int i = 0; i < nall; ++i) {
     const double r = radius[i];
     vol_[i] = (dim_ == 3) ? 4.0 / 3.0 * M_PI * r * r * r : M_PI * r * r;
   }
+  // pair geometry and S in one sweep. With a constant permeability every kappa is
+  // k0/mu (refresh below, initialize_new_atoms), so kappa_ij is one constant, folded
+  // into the stored Laplacian weights here; Kozeny-Carman multiplies per pair later.
+  const double kc = k0_ / mu_;
+  S_.resize(nlocal);
+  PoreSP::half_geometry(pairs_, xs_.data(), kernel_, eta2_, kozeny_ ? 1.0 : PoreSP::harmonic(kc, kc),
+                        vol_.data(), S_.data());
   ss_.assign(nlocal, 0.0);
-  const double W0 = kernel_.W(0.0);
   double **s = store_;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    const double S = PoreSP::solid_fraction(pairs_, i, vol_.data(), W0);
+    const double S = S_[i];
     s[i][COL_S] = S;
     s[i][COL_OMEGA] = vol_[i] / S;
     if (s[i][COL_S0] > 0.0) {
@@ -656,21 +670,15 @@ void FixSPPorePressure::diffuse(double dt_total)
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double **s = store_;
-  const int np = static_cast<int>(pairs_.size());
-  coef_.resize(np);  // Omega_j kappa_ij lap_ij / S_s,i (rows of held particles unused)
-  double *coef = coef_.data();
-  const PoreSP::Field omega = column(COL_OMEGA), kappa = column(COL_KAPPA), pf = column(COL_P);
   // drained particles are held: they need no row (and must not set the step limit)
   int heldbits = 0;
   for (size_t k = 0; k < drained_.size(); ++k) heldbits |= drained_[k].bit;
   free_.assign(nlocal, 0);
   for (int i = 0; i < nlocal; ++i) free_[i] = (mask[i] & groupbit) && !(mask[i] & heldbits);
+  // row diagonals: computed with the strain sweep (volumetric_strain)
   double diag_max = 0.0;
-  for (int i = 0; i < nlocal; ++i) {
-    if (!free_[i]) continue;
-    const double diag = PoreSP::diffusion_row(pairs_, i, omega, kappa, ss_[i], eta2_, coef);
-    diag_max = std::max(diag_max, diag);
-  }
+  for (int i = 0; i < nlocal; ++i)
+    if (free_[i]) diag_max = std::max(diag_max, diag_[i]);
   double diag_all = 0.0;
   MPI_Allreduce(&diag_max, &diag_all, 1, MPI_DOUBLE, MPI_MAX, world);
   last_dt_limit_ = (diag_all > 0.0) ? 1.0 / diag_all : std::numeric_limits<double>::infinity();
@@ -698,12 +706,9 @@ void FixSPPorePressure::diffuse(double dt_total)
   lap_.resize(nlocal);
   for (int sub = 0; sub < nsub; ++sub) {
     forward(STAGE_P);
-    for (int i = 0; i < nlocal; ++i) {
-      lap_[i] = 0.0;
-      if (!free_[i]) continue;
-      const double acc = PoreSP::apply_row(pairs_, i, coef, pf);
-      lap_[i] = acc;
-    }
+    // rows of held / non-group particles are computed too (their neighbours need the
+    // pair terms anyway) and ignored
+    PoreSP::half_apply(pairs_, om_.data(), p_.data(), ss_.data(), lap_.data());
     for (int i = 0; i < nlocal; ++i)
       if (free_[i]) s[i][COL_P] += dts * lap_[i];
     enforce_pressure_bounds();
@@ -732,18 +737,18 @@ void FixSPPorePressure::compute_forces()
   const int *mask = atom->mask;
   double **x = atom->x;
   double **s = store_;
-  const PoreSP::Field omega = column(COL_OMEGA), pf = column(COL_P);
-  surf_.resize(symmetric_gradient_ ? 3 * nlocal : 0);
-  double *surf = surf_.data();
+  grad_.resize(3 * static_cast<size_t>(nlocal));
+  surf_.resize(3 * static_cast<size_t>(nlocal));
+  // interior gradient (difference form) and surface vector of all owned particles
+  PoreSP::half_force_terms(pairs_, xs_.data(), om_.data(), p_.data(), grad_.data(), surf_.data());
+  const double *surf = surf_.data();
   // sums: 0 x.a, 1 interior S, 2 interior count, 3 solid volume, 4 max S
   double loc[4] = {0.0, 0.0, 0.0, 0.0};
   double smax = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     s[i][COL_FX] = s[i][COL_FY] = s[i][COL_FZ] = 0.0;
     if (!(mask[i] & groupbit)) continue;
-    double G[3], a[3];
-    // interior gradient (difference form) and surface vector
-    PoreSP::force_terms(pairs_, i, x, omega, pf, G, a);
+    const double *G = &grad_[3 * i], *a = &surf_[3 * i];
     const double om = s[i][COL_OMEGA];
     s[i][COL_FX] = -om * G[0];
     s[i][COL_FY] = -om * G[1];
@@ -751,7 +756,6 @@ void FixSPPorePressure::compute_forces()
     if (!symmetric_gradient_) continue;
     double xu[3];
     domain->unmap(x[i], atom->image[i], xu);
-    for (int d = 0; d < 3; ++d) surf[3 * i + d] = a[d];
     // only non-periodic axes have a surface: the identity holds per bounded axis
     for (int d = 0; d < dim_; ++d)
       if (!domain->periodicity[d]) loc[0] += xu[d] * a[d];
@@ -829,6 +833,21 @@ void FixSPPorePressure::check_finite()
 
 void FixSPPorePressure::forward(int stage)
 {
+  // owned values into the contiguous copies; unpack_comm fills the ghosts
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  double **s = store_;
+  if (stage == STAGE_OMEGA_KAPPA) {
+    om_.resize(nall);
+    kap_.resize(nall);
+    for (int i = 0; i < nlocal; ++i) { om_[i] = s[i][COL_OMEGA]; kap_[i] = s[i][COL_KAPPA]; }
+  } else if (stage == STAGE_DISP) {
+    u_.resize(3 * static_cast<size_t>(nall));
+    for (int i = 0; i < nlocal; ++i)
+      for (int d = 0; d < 3; ++d) u_[3 * i + d] = s[i][COL_DX + d];
+  } else {
+    p_.resize(nall);
+    for (int i = 0; i < nlocal; ++i) p_[i] = s[i][COL_P];
+  }
   comm_stage_ = stage;
   comm->forward_comm_fix(this);
 }
@@ -860,17 +879,17 @@ void FixSPPorePressure::unpack_comm(int n, int first, double *buf)
   int m = 0;
   if (comm_stage_ == STAGE_OMEGA_KAPPA) {
     for (int i = first; i < first + n; ++i) {
-      store_[i][COL_OMEGA] = buf[m++];
-      store_[i][COL_KAPPA] = buf[m++];
+      store_[i][COL_OMEGA] = om_[i] = buf[m++];
+      store_[i][COL_KAPPA] = kap_[i] = buf[m++];
     }
   } else if (comm_stage_ == STAGE_DISP) {
     for (int i = first; i < first + n; ++i) {
-      store_[i][COL_DX] = buf[m++];
-      store_[i][COL_DY] = buf[m++];
-      store_[i][COL_DZ] = buf[m++];
+      store_[i][COL_DX] = u_[3 * i] = buf[m++];
+      store_[i][COL_DY] = u_[3 * i + 1] = buf[m++];
+      store_[i][COL_DZ] = u_[3 * i + 2] = buf[m++];
     }
   } else {
-    for (int i = first; i < first + n; ++i) store_[i][COL_P] = buf[m++];
+    for (int i = first; i < first + n; ++i) store_[i][COL_P] = p_[i] = buf[m++];
   }
 }
 
@@ -1010,6 +1029,6 @@ void FixSPPorePressure::restart(char *buf)
 double FixSPPorePressure::memory_usage()
 {
   double bytes = static_cast<double>(atom->nmax) * NCOL * sizeof(double);
-  bytes += pairs_.j.capacity() * (sizeof(int) + 3 * sizeof(double));
+  bytes += pairs_.cj.capacity() * sizeof(int) + pairs_.j.capacity() * (sizeof(int) + 2 * sizeof(double));
   return bytes;
 }

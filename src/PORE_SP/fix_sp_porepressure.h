@@ -105,14 +105,21 @@ class FixSPPorePressure : public Fix {
   bool forces_valid_;
   bigint list_lastcall_;
   bool list_valid_;
-  PoreSP::PairList pairs_;
+  PoreSP::HalfPairList pairs_;   // half list, see sp_pairlist.h
   std::vector<int> active_;
+  // Contiguous copies for the pair sweeps (owned + ghost): positions (3 per atom), and
+  // the communicated fields, refreshed by forward() (owned copied before the exchange,
+  // ghosts by unpack_comm), so they always match the per-atom columns.
+  std::vector<double> xs_, om_, kap_, p_, u_;
   std::vector<double> vol_;      // solid volume of owned + ghost
+  std::vector<double> S_;        // solid fraction of owned (scratch of half_geometry)
   std::vector<double> ss_;       // storage coefficient of owned
-  std::vector<double> lap_;
+  std::vector<double> diag_;     // diagonal of the diffusion rows (volumetric_strain -> diffuse)
+  std::vector<double> div_, divacc_;  // divergence and its 15 sums per owned atom (scratch)
+  std::vector<double> lap_;      // Laplacian sums of owned (scratch)
   std::vector<int> free_;        // owned, in group, not drained (scratch)
-  std::vector<double> coef_;     // diffusion coefficients per pair (scratch)
-  std::vector<double> surf_;     // surface vectors of owned particles (scratch)      // Laplacian sums of owned (scratch)
+  std::vector<double> grad_;     // interior gradient of owned particles (scratch)
+  std::vector<double> surf_;     // surface vectors of owned particles (scratch)
   int comm_stage_;               // what pack_comm sends
   int last_nsub_;
   double last_dt_limit_;

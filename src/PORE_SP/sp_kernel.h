@@ -76,6 +76,25 @@ struct Kernel {
     dw = dWdr(r);
   }
 
+  // W and g = W'(r)/r for r < support (the half-list sweeps' kernel, sp_operators.h).
+  // Wendland: W'/r = -5 sigma q a^3 / (h r) = -5 sigma a^3 / h^2 in closed form, so no
+  // division by r, and finite at r = 0 (where every pair term carries a factor r or
+  // r^2 and vanishes anyway).
+  void eval_g(double r, double &w, double &g) const
+  {
+    const double q = r * inv_h;
+    if (type == KERNEL_WENDLAND_C2) {
+      const double a = 1.0 - 0.5 * q;
+      const double a3 = a * a * a;
+      w = sigma * a3 * a * (2.0 * q + 1.0);
+      g = -5.0 * sigma * a3 * inv_h * inv_h;
+      return;
+    }
+    w = W(r);
+    if (q < 1.0) { g = sigma * (-3.0 + 2.25 * q) * inv_h * inv_h; return; }
+    g = (r > 0.0) ? dWdr(r) / r : 0.0;
+  }
+
   double dWdr(double r) const
   {
     const double q = r * inv_h;

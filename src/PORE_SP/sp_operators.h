@@ -225,6 +225,270 @@ inline void force_terms(const PairList &L, int i, const X &x, Field omega, Field
 //   -Omega_i G_i = -Omega_i sum_j Omega_j (p_j - p_i) grad_i W_ij + (p_i - p_ref) a_i,
 // an interior gradient term and the surface traction (p_i - p_ref) a_i.
 
+// =================================================================================
+// Half-list sweeps: what the fix runs (HalfPairList, sp_pairlist.h). Each computes, for
+// all owned particles at once, the same sums as the per-particle functions above (the
+// unit tests check they agree to round-off), but evaluates each pair term once and adds
+// it to both ends. Only the order of summation (and where a common factor such as
+// 1/S_s,i is applied) differs. Positions and fields are contiguous copies (xs[3k + d],
+// om[k], ...) of owned + ghost particles, so the pair loops gather from small dense
+// arrays instead of chasing LIGGGHTS' row pointers. Scatter goes to owned j only
+// ([first[i], mid[i])); pairs with a ghost j ([mid[i], first[i+1])) count for i only.
+
+// Geometry + solid fraction in one sweep over the candidates: keeps the pairs inside
+// the support (compacted into L.j/g/c; skin-shell pairs add exactly zero to every sum),
+// stores g = W'/r and c = cscale * lap_ij, and S_i = V_i W(0) + sum_j V_j W_ij.
+inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern, double eta2,
+                          double cscale, const double *vol, double *S)
+{
+  const int nl = L.nlocal;
+  const double cut2 = kern.support() * kern.support();
+  const double W0 = kern.W(0.0);
+  for (int i = 0; i < nl; ++i) S[i] = vol[i] * W0;
+  int *jj = L.j.data();
+  double *gg = L.g.data(), *cc = L.c.data();
+  int n = 0;
+  for (int i = 0; i < nl; ++i) {
+    L.first[i] = n;
+    const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2], vi = vol[i];
+    double si = 0.0;
+    const int e = L.cfirst[i + 1];
+    int m = L.cfirst[i];
+    // owned j (< nl) first: scatter to both ends
+    for (; m < e; ++m) {
+      const int k = L.cj[m];
+      if (k >= nl) break;
+      const double dx = xi - xs[3 * k], dy = yi - xs[3 * k + 1], dz = zi - xs[3 * k + 2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= cut2) continue;
+      double w, g;
+      kern.eval_g(std::sqrt(r2), w, g);
+      jj[n] = k;
+      gg[n] = g;
+      cc[n] = cscale * laplacian_weight(g, r2, eta2);
+      ++n;
+      si += vol[k] * w;
+      S[k] += vi * w;
+    }
+    L.mid[i] = n;
+    for (; m < e; ++m) {  // ghosts: i only
+      const int k = L.cj[m];
+      const double dx = xi - xs[3 * k], dy = yi - xs[3 * k + 1], dz = zi - xs[3 * k + 2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= cut2) continue;
+      double w, g;
+      kern.eval_g(std::sqrt(r2), w, g);
+      jj[n] = k;
+      gg[n] = g;
+      cc[n] = cscale * laplacian_weight(g, r2, eta2);
+      ++n;
+      si += vol[k] * w;
+    }
+    S[i] += si;
+  }
+  L.first[nl] = n;
+}
+
+// Mirror-image term of source particle j for receiving particle i across plane pl
+// (see Plane and corrected_divergence), added to acc = {M (6, upper), B (9, row-major)}.
+inline void mirror_term(const double *xi, const double *ui, const double *xj, const double *uj,
+                        double omj, const Plane &pl, const Kernel &kern, int dim, double *acc)
+{
+  const double supp = kern.support();
+  if (std::fabs(xi[pl.axis] - pl.pos) >= supp) return;
+  double xm[3] = {xj[0], xj[1], xj[2]};
+  xm[pl.axis] = 2.0 * pl.pos - xm[pl.axis];
+  const double r0 = xi[0] - xm[0], r1 = xi[1] - xm[1], r2 = (dim == 3) ? xi[2] - xm[2] : 0.0;
+  const double rr = r0 * r0 + r1 * r1 + r2 * r2;
+  if (rr >= supp * supp || rr <= 0.0) return;
+  const double rn = std::sqrt(rr);
+  const double a = omj * kern.dWdr(rn) / rn;
+  const double a0 = a * r0, a1 = a * r1, a2 = a * r2;
+  acc[0] -= a0 * r0; acc[1] -= a0 * r1; acc[2] -= a0 * r2;
+  acc[3] -= a1 * r1; acc[4] -= a1 * r2; acc[5] -= a2 * r2;
+  double um[3] = {uj[0], uj[1], (dim == 3) ? uj[2] : 0.0};
+  um[pl.axis] = pl.du;
+  const double d0 = um[0] - ui[0], d1 = um[1] - ui[1], d2 = um[2] - ((dim == 3) ? ui[2] : 0.0);
+  acc[6] += d0 * a0; acc[7] += d0 * a1; acc[8] += d0 * a2;
+  acc[9] += d1 * a0; acc[10] += d1 * a1; acc[11] += d1 * a2;
+  acc[12] += d2 * a0; acc[13] += d2 * a1; acc[14] += d2 * a2;
+}
+
+// One sweep for the strain measure and the diffusion operator (both need Omega of the
+// neighbours, nothing of the new pressure):
+//  - if div != nullptr: corrected divergence of u (corrected_divergence), div[i];
+//    acc is scratch of 15 nlocal doubles;
+//  - if kappa != nullptr: c_ij *= harmonic(kappa_i, kappa_j) (Kozeny-Carman; with a
+//    constant permeability the harmonic mean is a constant, folded into cscale by
+//    half_geometry);
+//  - diag[i] = sum_j Omega_j c_ij / Ss[i], the diagonal of diffusion row i.
+inline void half_divergence_diag(HalfPairList &L, const double *xs, const double *om, const double *u,
+                                 int dim, const Plane *planes, int nplanes, const Kernel &kern,
+                                 const double *kappa, const double *Ss, double *acc, double *div,
+                                 double *diag)
+{
+  const int nl = L.nlocal;
+  const int *jj = L.j.data();
+  const double *gg = L.g.data();
+  double *cc = L.c.data();
+  const bool d3 = (dim == 3);
+  for (int i = 0; i < nl; ++i) diag[i] = 0.0;
+  if (div)
+    for (int k = 0; k < 15 * nl; ++k) acc[k] = 0.0;
+  for (int i = 0; i < nl; ++i) {
+    const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
+    const double omi = om[i];
+    const double ki = kappa ? kappa[i] : 0.0;
+    double dg = 0.0;
+    const int mm = L.mid[i], e = L.first[i + 1];
+    if (div) {
+      const double ui0 = u[3 * i], ui1 = u[3 * i + 1], ui2 = d3 ? u[3 * i + 2] : 0.0;
+      double m00 = 0, m01 = 0, m02 = 0, m11 = 0, m12 = 0, m22 = 0;
+      double b00 = 0, b01 = 0, b02 = 0, b10 = 0, b11 = 0, b12 = 0, b20 = 0, b21 = 0, b22 = 0;
+      for (int m = L.first[i]; m < e; ++m) {
+        const int k = jj[m];
+        const double g = gg[m];
+        const double r0 = xi - xs[3 * k], r1 = yi - xs[3 * k + 1], r2 = d3 ? zi - xs[3 * k + 2] : 0.0;
+        const double v0 = g * r0, v1 = g * r1, v2 = g * r2;
+        const double d0 = u[3 * k] - ui0, d1 = u[3 * k + 1] - ui1, d2 = d3 ? u[3 * k + 2] - ui2 : 0.0;
+        const double omk = om[k];
+        double c = cc[m];
+        if (kappa) { c *= harmonic(ki, kappa[k]); cc[m] = c; }
+        dg += omk * c;
+        // i: grad_i W_ij = v, weight Omega_k
+        const double a0 = omk * v0, a1 = omk * v1, a2 = omk * v2;
+        m00 -= a0 * r0; m01 -= a0 * r1; m02 -= a0 * r2;
+        m11 -= a1 * r1; m12 -= a1 * r2; m22 -= a2 * r2;
+        b00 += d0 * a0; b01 += d0 * a1; b02 += d0 * a2;
+        b10 += d1 * a0; b11 += d1 * a1; b12 += d1 * a2;
+        b20 += d2 * a0; b21 += d2 * a1; b22 += d2 * a2;
+        if (m < mm) {
+          // k: r_ki = -r, grad_k W = -v, u_i - u_k = -d: M and B get the same products
+          double *ak = acc + 15 * k;
+          const double c0 = omi * v0, c1 = omi * v1, c2 = omi * v2;
+          ak[0] -= c0 * r0; ak[1] -= c0 * r1; ak[2] -= c0 * r2;
+          ak[3] -= c1 * r1; ak[4] -= c1 * r2; ak[5] -= c2 * r2;
+          ak[6] += d0 * c0; ak[7] += d0 * c1; ak[8] += d0 * c2;
+          ak[9] += d1 * c0; ak[10] += d1 * c1; ak[11] += d1 * c2;
+          ak[12] += d2 * c0; ak[13] += d2 * c1; ak[14] += d2 * c2;
+          diag[k] += omi * c;
+        }
+      }
+      double *ai = acc + 15 * i;
+      ai[0] += m00; ai[1] += m01; ai[2] += m02; ai[3] += m11; ai[4] += m12; ai[5] += m22;
+      ai[6] += b00; ai[7] += b01; ai[8] += b02; ai[9] += b10; ai[10] += b11; ai[11] += b12;
+      ai[12] += b20; ai[13] += b21; ai[14] += b22;
+    } else {
+      for (int m = L.first[i]; m < e; ++m) {
+        const int k = jj[m];
+        double c = cc[m];
+        if (kappa) { c *= harmonic(ki, kappa[k]); cc[m] = c; }
+        dg += om[k] * c;
+        if (m < mm) diag[k] += omi * c;
+      }
+    }
+    diag[i] += dg;
+  }
+  for (int i = 0; i < nl; ++i) diag[i] /= Ss[i];
+  if (!div) return;
+  if (nplanes > 0) {
+    // wall images (see corrected_divergence): the particle's own image, then its
+    // candidate neighbours (the list at cut + skin, as the per-particle form)
+    for (int i = 0; i < nl; ++i) {
+      for (int p = 0; p < nplanes; ++p)
+        mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * i, u + 3 * i, om[i], planes[p], kern, dim, acc + 15 * i);
+      for (int m = L.cfirst[i]; m < L.cfirst[i + 1]; ++m) {
+        const int k = L.cj[m];
+        for (int p = 0; p < nplanes; ++p) {
+          mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * k, u + 3 * k, om[k], planes[p], kern, dim, acc + 15 * i);
+          if (k < nl)
+            mirror_term(xs + 3 * k, u + 3 * k, xs + 3 * i, u + 3 * i, om[i], planes[p], kern, dim, acc + 15 * k);
+        }
+      }
+    }
+  }
+  for (int i = 0; i < nl; ++i) {
+    const double *a = acc + 15 * i;
+    const double M[3][3] = {{a[0], a[1], a[2]}, {a[1], a[3], a[4]}, {a[2], a[4], a[5]}};
+    const double B[3][3] = {{a[6], a[7], a[8]}, {a[9], a[10], a[11]}, {a[12], a[13], a[14]}};
+    double Lc[3][3];
+    invert_correction(M, dim, Lc);
+    double d = 0.0;
+    for (int p = 0; p < dim; ++p)
+      for (int q = 0; q < dim; ++q) d += B[p][q] * Lc[q][p];
+    div[i] = d;
+  }
+}
+
+// One application of the diffusion operator: out[i] = sum_j Omega_j c_ij (p_j - p_i) / Ss[i]
+// (= apply_row with the coefficients of diffusion_row). c_ij is symmetric, so the flux
+// Omega_i Omega_j c_ij (p_j - p_i) leaves j exactly as it enters i.
+inline void half_apply(const HalfPairList &L, const double *om, const double *p, const double *Ss, double *out)
+{
+  const int nl = L.nlocal;
+  const int *jj = L.j.data();
+  const double *cc = L.c.data();
+  for (int i = 0; i < nl; ++i) out[i] = 0.0;
+  for (int i = 0; i < nl; ++i) {
+    const double pi = p[i], omi = om[i];
+    double acc = 0.0;
+    const int mm = L.mid[i], e = L.first[i + 1];
+    int m = L.first[i];
+    for (; m < mm; ++m) {
+      const int k = jj[m];
+      const double t = cc[m] * (p[k] - pi);
+      acc += om[k] * t;
+      out[k] -= omi * t;
+    }
+    for (; m < e; ++m) {
+      const int k = jj[m];
+      acc += om[k] * (cc[m] * (p[k] - pi));
+    }
+    out[i] += acc;
+  }
+  for (int i = 0; i < nl; ++i) out[i] /= Ss[i];
+}
+
+// force_terms for all owned particles: G[3i..] = sum_j Omega_j (p_j - p_i) grad_i W_ij and
+// a[3i..] = -2 Omega_i sum_j Omega_j grad_i W_ij.
+inline void half_force_terms(const HalfPairList &L, const double *xs, const double *om, const double *p,
+                             double *G, double *a)
+{
+  const int nl = L.nlocal;
+  const int *jj = L.j.data();
+  const double *gg = L.g.data();
+  for (int k = 0; k < 3 * nl; ++k) G[k] = a[k] = 0.0;
+  for (int i = 0; i < nl; ++i) {
+    const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
+    const double pi = p[i], omi = om[i];
+    double g0 = 0, g1 = 0, g2 = 0, s0 = 0, s1 = 0, s2 = 0;
+    const int mm = L.mid[i], e = L.first[i + 1];
+    for (int m = L.first[i]; m < e; ++m) {
+      const int k = jj[m];
+      const double g = gg[m];
+      const double v0 = g * (xi - xs[3 * k]), v1 = g * (yi - xs[3 * k + 1]), v2 = g * (zi - xs[3 * k + 2]);
+      const double dp = p[k] - pi;
+      const double omk = om[k];
+      const double w0 = omk * v0, w1 = omk * v1, w2 = omk * v2;
+      g0 += w0 * dp; g1 += w1 * dp; g2 += w2 * dp;
+      s0 += w0; s1 += w1; s2 += w2;
+      if (m < mm) {
+        // k: grad_k W = -v and p_i - p_k = -dp: the same G term, the opposite a term
+        const double c0 = omi * v0, c1 = omi * v1, c2 = omi * v2;
+        double *Gk = G + 3 * k, *ak = a + 3 * k;
+        Gk[0] += c0 * dp; Gk[1] += c1 * dp; Gk[2] += c2 * dp;
+        ak[0] -= c0; ak[1] -= c1; ak[2] -= c2;
+      }
+    }
+    G[3 * i] += g0; G[3 * i + 1] += g1; G[3 * i + 2] += g2;
+    a[3 * i] += s0; a[3 * i + 1] += s1; a[3 * i + 2] += s2;
+  }
+  for (int i = 0; i < nl; ++i) {
+    const double f = -2.0 * om[i];
+    a[3 * i] *= f; a[3 * i + 1] *= f; a[3 * i + 2] *= f;
+  }
+}
+
 }  // namespace PoreSP
 
 #endif

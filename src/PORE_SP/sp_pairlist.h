@@ -132,6 +132,111 @@ struct PairList {
   }
 };
 
+// ---------------------------------------------------------------------------------
+// Half list: what the fix runs. Every quantity of the fix is a sum over pairs of a
+// term that is the same (or the same up to sign) seen from either end (r^2, W, W'/r,
+// the Laplacian weight), so an owned-owned pair is stored once (i < j) and each sweep
+// evaluates its pair term once and scatters it to both ends: half the sqrt/kernel
+// evaluations and half the pair data streamed from memory, which is what an update
+// costs. A pair with a ghost j is stored for its owned i only and scattered to i only:
+// the ghost's own rank holds the mirror pair (its j is owned there), so every owned
+// particle still gets its complete sum locally, without reverse communication and
+// independent of newton and of the decomposition (up to the order of summation).
+// Because ghosts are indexed after all owned particles, "j > i" selects exactly this.
+//
+// Two levels: candidates at cut + skin (rebuilt only when the host rebuilds its lists,
+// ghost indices change then), and the pairs inside the kernel support, compacted by
+// each geometry sweep (sp_operators.h: half_geometry). Pairs in the skin shell
+// contribute exactly zero to every sum, so dropping them changes no result; the
+// compact list spares every later sweep their ~15 % of the list.
+struct HalfPairList {
+  int nlocal = 0;
+  std::vector<int> cfirst, cj;  // candidates of owned i: cj[cfirst[i] .. cfirst[i+1]), all > i
+  std::vector<int> first, j;    // pairs inside the support (refreshed by half_geometry)
+  std::vector<int> mid;         // [first[i], mid[i]) owned j (scatter), [mid[i], first[i+1]) ghosts
+  std::vector<double> g;        // W'(r)/r, grad_i W_ij = g (x_i - x_j)
+  std::vector<double> c;        // Laplacian weight lap_ij, then kappa_ij lap_ij (symmetric)
+
+  size_t size() const { return j.size(); }
+  size_t candidates() const { return cj.size(); }
+
+  // Same binning as PairList::build; xs is a contiguous copy x[3 k + d] of the
+  // n_all points (owned first, then ghosts).
+  void build(int n_local, int n_all, const double *xs, const int *active, double cut)
+  {
+    nlocal = n_local;
+    cfirst.assign(n_local + 1, 0);
+    cj.clear();
+    first.assign(n_local + 1, 0);
+    mid.assign(n_local, 0);
+    j.clear();
+    if (n_all == 0) return;
+    double lo[3], hi[3];
+    for (int d = 0; d < 3; ++d) { lo[d] = xs[d]; hi[d] = xs[d]; }
+    for (int i = 1; i < n_all; ++i)
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::min(lo[d], xs[3 * i + d]);
+        hi[d] = std::max(hi[d], xs[3 * i + d]);
+      }
+    int nb[3];
+    double inv[3];
+    for (int d = 0; d < 3; ++d) {
+      const long n = static_cast<long>((hi[d] - lo[d]) / cut) + 1;
+      nb[d] = static_cast<int>(std::min<long>(n, 1024));
+      double edge = (hi[d] - lo[d]) / nb[d];
+      if (edge < cut) edge = cut;
+      inv[d] = 1.0 / edge;
+    }
+    const long ncell = static_cast<long>(nb[0]) * nb[1] * nb[2];
+    std::vector<int> head(ncell, -1), next(n_all, -1), cell(n_all);
+    for (int i = n_all - 1; i >= 0; --i) {
+      if (!active[i]) { cell[i] = -1; continue; }
+      int cc[3];
+      for (int d = 0; d < 3; ++d) {
+        cc[d] = static_cast<int>((xs[3 * i + d] - lo[d]) * inv[d]);
+        if (cc[d] >= nb[d]) cc[d] = nb[d] - 1;
+        if (cc[d] < 0) cc[d] = 0;
+      }
+      const long id = (static_cast<long>(cc[2]) * nb[1] + cc[1]) * nb[0] + cc[0];
+      cell[i] = static_cast<int>(id);
+      next[i] = head[id];
+      head[id] = i;
+    }
+    const double cut2 = cut * cut;
+    for (int i = 0; i < n_local; ++i) {
+      cfirst[i] = static_cast<int>(cj.size());
+      if (!active[i]) continue;
+      const long id = cell[i];
+      const int cx = id % nb[0], cy = (id / nb[0]) % nb[1], cz = id / (static_cast<long>(nb[0]) * nb[1]);
+      const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
+      const size_t start = cj.size();
+      for (int dz = -1; dz <= 1; ++dz) {
+        const int z = cz + dz;
+        if (z < 0 || z >= nb[2]) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int y = cy + dy;
+          if (y < 0 || y >= nb[1]) continue;
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int xx = cx + dx;
+            if (xx < 0 || xx >= nb[0]) continue;
+            for (int k = head[(static_cast<long>(z) * nb[1] + y) * nb[0] + xx]; k >= 0; k = next[k]) {
+              if (k <= i) continue;  // half: owned-owned once; ghosts (k >= n_local) always
+              const double ddx = xi - xs[3 * k], ddy = yi - xs[3 * k + 1], ddz = zi - xs[3 * k + 2];
+              if (ddx * ddx + ddy * ddy + ddz * ddz < cut2) cj.push_back(k);
+            }
+          }
+        }
+      }
+      // ascending j: owned j (< n_local) come first, then ghosts (see mid)
+      std::sort(cj.begin() + start, cj.end());
+    }
+    cfirst[n_local] = static_cast<int>(cj.size());
+    j.resize(cj.size());
+    g.resize(cj.size());
+    c.resize(cj.size());
+  }
+};
+
 }  // namespace PoreSP
 
 #endif
