@@ -64,7 +64,8 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       h_(0.0), eta2_(0.0), dim_(3), h_fixed_(false),
       store_(NULL), last_update_(-1), forces_valid_(false), list_lastcall_(-1),
       list_valid_(false), comm_stage_(STAGE_P), last_nsub_(0), last_dt_limit_(0.0),
-      stats_step_(-1), last_surface_scale_(1.0), dt_fluid_(0.0)
+      stats_step_(-1), last_surface_scale_(1.0), dt_fluid_(0.0), ff_valid_(false), ff_lastcall_(-1),
+      ff_n_(-1)
 {
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Fix sp/porepressure requires an atom style with per-particle "
@@ -432,6 +433,7 @@ void FixSPPorePressure::stability_report()
 
 void FixSPPorePressure::setup(int vflag)
 {
+  ff_valid_ = false;
   refresh_geometry(true);
   initialize_new_atoms();
   if (!forces_valid_) {
@@ -502,7 +504,7 @@ void FixSPPorePressure::volumetric_strain(double dtc)
   // diffusion rows (times kappa_ij first, when the permeability varies)
   div_.resize(nlocal);
   diag_.resize(nlocal);
-  divacc_.resize(strain_divergence_ ? 15 * static_cast<size_t>(nlocal) : 0);
+  divacc_.resize(strain_divergence_ ? 16 * static_cast<size_t>(nlocal) : 0);
   PoreSP::half_divergence_diag(pairs_, xs_.data(), om_.data(), u_.data(), dim_, planes.data(),
                                static_cast<int>(planes.size()), kernel_, kozeny_ ? kap_.data() : NULL,
                                ss_.data(), divacc_.data(), strain_divergence_ ? div_.data() : NULL,
@@ -737,18 +739,16 @@ void FixSPPorePressure::compute_forces()
   const int *mask = atom->mask;
   double **x = atom->x;
   double **s = store_;
-  grad_.resize(3 * static_cast<size_t>(nlocal));
-  surf_.resize(3 * static_cast<size_t>(nlocal));
   // interior gradient (difference form) and surface vector of all owned particles
-  PoreSP::half_force_terms(pairs_, xs_.data(), om_.data(), p_.data(), grad_.data(), surf_.data());
-  const double *surf = surf_.data();
+  gradsurf_.resize(6 * static_cast<size_t>(nlocal));
+  PoreSP::half_force_terms(pairs_, xs_.data(), om_.data(), p_.data(), gradsurf_.data());
   // sums: 0 x.a, 1 interior S, 2 interior count, 3 solid volume, 4 max S
   double loc[4] = {0.0, 0.0, 0.0, 0.0};
   double smax = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     s[i][COL_FX] = s[i][COL_FY] = s[i][COL_FZ] = 0.0;
     if (!(mask[i] & groupbit)) continue;
-    const double *G = &grad_[3 * i], *a = &surf_[3 * i];
+    const double *G = &gradsurf_[6 * i], *a = G + 3;
     const double om = s[i][COL_OMEGA];
     s[i][COL_FX] = -om * G[0];
     s[i][COL_FY] = -om * G[1];
@@ -782,13 +782,14 @@ void FixSPPorePressure::compute_forces()
     for (int i = 0; i < nlocal; ++i) {
       if (!(mask[i] & groupbit)) continue;
       const double dp = c * (s[i][COL_P] - p_ref_);
-      s[i][COL_FX] += dp * surf[3 * i];
-      s[i][COL_FY] += dp * surf[3 * i + 1];
-      s[i][COL_FZ] += dp * surf[3 * i + 2];
+      s[i][COL_FX] += dp * gradsurf_[6 * i + 3];
+      s[i][COL_FY] += dp * gradsurf_[6 * i + 4];
+      s[i][COL_FZ] += dp * gradsurf_[6 * i + 5];
     }
   }
   if (dim_ == 2)
     for (int i = 0; i < nlocal; ++i) s[i][COL_FZ] = 0.0;
+  ff_valid_ = false;  // apply_forces re-reads the columns
 }
 
 // Strided view of one column; memory->grow allocates the rows contiguously.
@@ -797,15 +798,29 @@ PoreSP::Field FixSPPorePressure::column(int c) const
   return PoreSP::Field(store_ ? &store_[0][c] : NULL, NCOL);
 }
 
+// Runs every step, so it reads a contiguous copy of the force columns (a 20,000-atom
+// sweep over the 17-column rows costs about a tenth of an update). Atoms are reordered
+// (exchange, sort) only on steps where the host rebuilds its neighbour lists, so the
+// copy is refreshed from the columns after every such build and after every update.
 void FixSPPorePressure::apply_forces()
 {
+  const int nlocal = atom->nlocal;
   double **f = atom->f;
   const int *mask = atom->mask;
-  for (int i = 0; i < atom->nlocal; ++i)
+  if (!ff_valid_ || ff_lastcall_ != neighbor->lastcall || ff_n_ != nlocal) {
+    ff_.resize(3 * static_cast<size_t>(nlocal));
+    for (int i = 0; i < nlocal; ++i)
+      for (int d = 0; d < 3; ++d) ff_[3 * i + d] = store_[i][COL_FX + d];
+    ff_lastcall_ = neighbor->lastcall;
+    ff_n_ = nlocal;
+    ff_valid_ = true;
+  }
+  const double *ff = ff_.data();
+  for (int i = 0; i < nlocal; ++i)
     if (mask[i] & groupbit) {
-      f[i][0] += store_[i][COL_FX];
-      f[i][1] += store_[i][COL_FY];
-      f[i][2] += store_[i][COL_FZ];
+      f[i][0] += ff[3 * i];
+      f[i][1] += ff[3 * i + 1];
+      f[i][2] += ff[3 * i + 2];
     }
 }
 

@@ -115,11 +115,10 @@ class FixSPPorePressure : public Fix {
   std::vector<double> S_;        // solid fraction of owned (scratch of half_geometry)
   std::vector<double> ss_;       // storage coefficient of owned
   std::vector<double> diag_;     // diagonal of the diffusion rows (volumetric_strain -> diffuse)
-  std::vector<double> div_, divacc_;  // divergence and its 15 sums per owned atom (scratch)
+  std::vector<double> div_, divacc_;  // divergence and its 16 sums per owned atom (M, B, diagonal) (scratch)
   std::vector<double> lap_;      // Laplacian sums of owned (scratch)
   std::vector<int> free_;        // owned, in group, not drained (scratch)
-  std::vector<double> grad_;     // interior gradient of owned particles (scratch)
-  std::vector<double> surf_;     // surface vectors of owned particles (scratch)
+  std::vector<double> gradsurf_; // interior gradient and surface vector, 6 per owned atom (scratch)
   int comm_stage_;               // what pack_comm sends
   int last_nsub_;
   double last_dt_limit_;
@@ -127,6 +126,10 @@ class FixSPPorePressure : public Fix {
   double stats_[10];
   double last_surface_scale_;
   double dt_fluid_;              // undrained stability limit of the DEM step x every [s]
+  std::vector<double> ff_;       // contiguous copy of the fluid force columns (apply_forces)
+  bool ff_valid_;
+  bigint ff_lastcall_;
+  int ff_n_;
 
   // ---- helpers ----
   double number(const char *kw, const char *val);

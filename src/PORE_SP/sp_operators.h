@@ -252,6 +252,7 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
     L.first[i] = n;
     const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2], vi = vol[i];
     double si = 0.0;
+    int top = i;
     const int e = L.cfirst[i + 1];
     int m = L.cfirst[i];
     // owned j (< nl) first: scatter to both ends
@@ -269,8 +270,10 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
       ++n;
       si += vol[k] * w;
       S[k] += vi * w;
+      top = std::max(top, k);
     }
     L.mid[i] = n;
+    L.jmax[i] = top;
     for (; m < e; ++m) {  // ghosts: i only
       const int k = L.cj[m];
       const double dx = xi - xs[3 * k], dy = yi - xs[3 * k + 1], dz = zi - xs[3 * k + 2];
@@ -314,10 +317,71 @@ inline void mirror_term(const double *xi, const double *ui, const double *xj, co
   acc[12] += d2 * a0; acc[13] += d2 * a1; acc[14] += d2 * a2;
 }
 
+// Pair loop of half_divergence_diag. Per atom 16 sums: M (6, upper, stored negated
+// terms), B (9, row-major) and the diffusion diagonal (slot 15). The pair term T is
+// the same for both ends (r_ki = -r, grad_k W = -v, u_i - u_k = -d: the products do
+// not change sign; c_ij is symmetric), only its weight differs (Omega_k for i,
+// Omega_i for k), so both ends add w * T[0..15]. The dimension and the kappa branch are template arguments so
+// that the hottest loop of the fix carries no tests. acc rows are zeroed just ahead of
+// their first use (rows > i are only touched by the owned j of the sorted lists).
+template <bool D3, bool KAPPA>
+inline void half_div_sweep(HalfPairList &L, const double *xs, const double *om, const double *u,
+                           const double *kappa, double *acc)
+{
+  const int nl = L.nlocal;
+  const int *jj = L.j.data();
+  const double *gg = L.g.data();
+  double *cc = L.c.data();
+  int zeroed = -1;  // acc rows 0..zeroed are initialised
+  for (int i = 0; i < nl; ++i) {
+    const int f = L.first[i], mm = L.mid[i], e = L.first[i + 1];
+    const int top = L.jmax[i];
+    for (; zeroed < top; ) {
+      ++zeroed;
+      for (int q = 0; q < 16; ++q) acc[16 * static_cast<size_t>(zeroed) + q] = 0.0;
+    }
+    const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
+    const double omi = om[i];
+    const double ki = KAPPA ? kappa[i] : 0.0;
+    const double ui0 = u[3 * i], ui1 = u[3 * i + 1], ui2 = D3 ? u[3 * i + 2] : 0.0;
+    // i's sums are added in place (its row is hot in L1); the 16 adjacent updates of
+    // a row are written out so that the compiler packs them two by two
+    double *ai = acc + 16 * static_cast<size_t>(i);
+    for (int m = f; m < e; ++m) {
+      const int k = jj[m];
+      const double g = gg[m];
+      const double r0 = xi - xs[3 * k], r1 = yi - xs[3 * k + 1], r2 = D3 ? zi - xs[3 * k + 2] : 0.0;
+      const double v0 = g * r0, v1 = g * r1, v2 = g * r2;
+      const double d0 = u[3 * k] - ui0, d1 = u[3 * k + 1] - ui1, d2 = D3 ? u[3 * k + 2] - ui2 : 0.0;
+      double c = cc[m];
+      if (KAPPA) { c *= harmonic(ki, kappa[k]); cc[m] = c; }
+      const double t0 = -(v0 * r0), t1 = -(v0 * r1), t2 = -(v0 * r2), t3 = -(v1 * r1), t4 = -(v1 * r2),
+                   t5 = -(v2 * r2), t6 = d0 * v0, t7 = d0 * v1, t8 = d0 * v2, t9 = d1 * v0, t10 = d1 * v1,
+                   t11 = d1 * v2, t12 = d2 * v0, t13 = d2 * v1, t14 = d2 * v2, t15 = c;
+      const double w = om[k];
+      ai[0] += w * t0; ai[1] += w * t1; ai[2] += w * t2; ai[3] += w * t3;
+      ai[4] += w * t4; ai[5] += w * t5; ai[6] += w * t6; ai[7] += w * t7;
+      ai[8] += w * t8; ai[9] += w * t9; ai[10] += w * t10; ai[11] += w * t11;
+      ai[12] += w * t12; ai[13] += w * t13; ai[14] += w * t14; ai[15] += w * t15;
+      if (m < mm) {
+        double *ak = acc + 16 * static_cast<size_t>(k);
+        ak[0] += omi * t0; ak[1] += omi * t1; ak[2] += omi * t2; ak[3] += omi * t3;
+        ak[4] += omi * t4; ak[5] += omi * t5; ak[6] += omi * t6; ak[7] += omi * t7;
+        ak[8] += omi * t8; ak[9] += omi * t9; ak[10] += omi * t10; ak[11] += omi * t11;
+        ak[12] += omi * t12; ak[13] += omi * t13; ak[14] += omi * t14; ak[15] += omi * t15;
+      }
+    }
+  }
+  for (; zeroed < nl - 1; ) {
+    ++zeroed;
+    for (int q = 0; q < 16; ++q) acc[16 * static_cast<size_t>(zeroed) + q] = 0.0;
+  }
+}
+
 // One sweep for the strain measure and the diffusion operator (both need Omega of the
 // neighbours, nothing of the new pressure):
 //  - if div != nullptr: corrected divergence of u (corrected_divergence), div[i];
-//    acc is scratch of 15 nlocal doubles;
+//    acc is scratch of 16 nlocal doubles;
 //  - if kappa != nullptr: c_ij *= harmonic(kappa_i, kappa_j) (Kozeny-Carman; with a
 //    constant permeability the harmonic mean is a constant, folded into cscale by
 //    half_geometry);
@@ -328,57 +392,15 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
                                  double *diag)
 {
   const int nl = L.nlocal;
-  const int *jj = L.j.data();
-  const double *gg = L.g.data();
-  double *cc = L.c.data();
-  const bool d3 = (dim == 3);
-  for (int i = 0; i < nl; ++i) diag[i] = 0.0;
-  if (div)
-    for (int k = 0; k < 15 * nl; ++k) acc[k] = 0.0;
-  for (int i = 0; i < nl; ++i) {
-    const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
-    const double omi = om[i];
-    const double ki = kappa ? kappa[i] : 0.0;
-    double dg = 0.0;
-    const int mm = L.mid[i], e = L.first[i + 1];
-    if (div) {
-      const double ui0 = u[3 * i], ui1 = u[3 * i + 1], ui2 = d3 ? u[3 * i + 2] : 0.0;
-      double m00 = 0, m01 = 0, m02 = 0, m11 = 0, m12 = 0, m22 = 0;
-      double b00 = 0, b01 = 0, b02 = 0, b10 = 0, b11 = 0, b12 = 0, b20 = 0, b21 = 0, b22 = 0;
-      for (int m = L.first[i]; m < e; ++m) {
-        const int k = jj[m];
-        const double g = gg[m];
-        const double r0 = xi - xs[3 * k], r1 = yi - xs[3 * k + 1], r2 = d3 ? zi - xs[3 * k + 2] : 0.0;
-        const double v0 = g * r0, v1 = g * r1, v2 = g * r2;
-        const double d0 = u[3 * k] - ui0, d1 = u[3 * k + 1] - ui1, d2 = d3 ? u[3 * k + 2] - ui2 : 0.0;
-        const double omk = om[k];
-        double c = cc[m];
-        if (kappa) { c *= harmonic(ki, kappa[k]); cc[m] = c; }
-        dg += omk * c;
-        // i: grad_i W_ij = v, weight Omega_k
-        const double a0 = omk * v0, a1 = omk * v1, a2 = omk * v2;
-        m00 -= a0 * r0; m01 -= a0 * r1; m02 -= a0 * r2;
-        m11 -= a1 * r1; m12 -= a1 * r2; m22 -= a2 * r2;
-        b00 += d0 * a0; b01 += d0 * a1; b02 += d0 * a2;
-        b10 += d1 * a0; b11 += d1 * a1; b12 += d1 * a2;
-        b20 += d2 * a0; b21 += d2 * a1; b22 += d2 * a2;
-        if (m < mm) {
-          // k: r_ki = -r, grad_k W = -v, u_i - u_k = -d: M and B get the same products
-          double *ak = acc + 15 * k;
-          const double c0 = omi * v0, c1 = omi * v1, c2 = omi * v2;
-          ak[0] -= c0 * r0; ak[1] -= c0 * r1; ak[2] -= c0 * r2;
-          ak[3] -= c1 * r1; ak[4] -= c1 * r2; ak[5] -= c2 * r2;
-          ak[6] += d0 * c0; ak[7] += d0 * c1; ak[8] += d0 * c2;
-          ak[9] += d1 * c0; ak[10] += d1 * c1; ak[11] += d1 * c2;
-          ak[12] += d2 * c0; ak[13] += d2 * c1; ak[14] += d2 * c2;
-          diag[k] += omi * c;
-        }
-      }
-      double *ai = acc + 15 * i;
-      ai[0] += m00; ai[1] += m01; ai[2] += m02; ai[3] += m11; ai[4] += m12; ai[5] += m22;
-      ai[6] += b00; ai[7] += b01; ai[8] += b02; ai[9] += b10; ai[10] += b11; ai[11] += b12;
-      ai[12] += b20; ai[13] += b21; ai[14] += b22;
-    } else {
+  if (!div) {
+    const int *jj = L.j.data();
+    double *cc = L.c.data();
+    for (int i = 0; i < nl; ++i) diag[i] = 0.0;
+    for (int i = 0; i < nl; ++i) {
+      const double omi = om[i];
+      const double ki = kappa ? kappa[i] : 0.0;
+      double dg = 0.0;
+      const int mm = L.mid[i], e = L.first[i + 1];
       for (int m = L.first[i]; m < e; ++m) {
         const int k = jj[m];
         double c = cc[m];
@@ -386,29 +408,38 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
         dg += om[k] * c;
         if (m < mm) diag[k] += omi * c;
       }
+      diag[i] += dg;
     }
-    diag[i] += dg;
+    for (int i = 0; i < nl; ++i) diag[i] /= Ss[i];
+    return;
   }
-  for (int i = 0; i < nl; ++i) diag[i] /= Ss[i];
-  if (!div) return;
+  if (dim == 3) {
+    if (kappa) half_div_sweep<true, true>(L, xs, om, u, kappa, acc);
+    else half_div_sweep<true, false>(L, xs, om, u, kappa, acc);
+  } else {
+    if (kappa) half_div_sweep<false, true>(L, xs, om, u, kappa, acc);
+    else half_div_sweep<false, false>(L, xs, om, u, kappa, acc);
+  }
   if (nplanes > 0) {
     // wall images (see corrected_divergence): the particle's own image, then its
     // candidate neighbours (the list at cut + skin, as the per-particle form)
     for (int i = 0; i < nl; ++i) {
       for (int p = 0; p < nplanes; ++p)
-        mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * i, u + 3 * i, om[i], planes[p], kern, dim, acc + 15 * i);
+        mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * i, u + 3 * i, om[i], planes[p], kern, dim, acc + 16 * i);
       for (int m = L.cfirst[i]; m < L.cfirst[i + 1]; ++m) {
         const int k = L.cj[m];
         for (int p = 0; p < nplanes; ++p) {
-          mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * k, u + 3 * k, om[k], planes[p], kern, dim, acc + 15 * i);
+          mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * k, u + 3 * k, om[k], planes[p], kern, dim, acc + 16 * i);
           if (k < nl)
-            mirror_term(xs + 3 * k, u + 3 * k, xs + 3 * i, u + 3 * i, om[i], planes[p], kern, dim, acc + 15 * k);
+            mirror_term(xs + 3 * k, u + 3 * k, xs + 3 * i, u + 3 * i, om[i], planes[p], kern, dim, acc + 16 * k);
         }
       }
     }
   }
   for (int i = 0; i < nl; ++i) {
-    const double *a = acc + 15 * i;
+    const double *a = acc + 16 * static_cast<size_t>(i);
+    diag[i] = a[15] / Ss[i];
+    // a[0..5]: upper triangle of M = -sum Omega g r (x) r (T held the negated terms)
     const double M[3][3] = {{a[0], a[1], a[2]}, {a[1], a[3], a[4]}, {a[2], a[4], a[5]}};
     const double B[3][3] = {{a[6], a[7], a[8]}, {a[9], a[10], a[11]}, {a[12], a[13], a[14]}};
     double Lc[3][3];
@@ -449,43 +480,49 @@ inline void half_apply(const HalfPairList &L, const double *om, const double *p,
   for (int i = 0; i < nl; ++i) out[i] /= Ss[i];
 }
 
-// force_terms for all owned particles: G[3i..] = sum_j Omega_j (p_j - p_i) grad_i W_ij and
-// a[3i..] = -2 Omega_i sum_j Omega_j grad_i W_ij.
+// force_terms for all owned particles, into ga[6 i ..] = {G (3), a (3)}:
+// G = sum_j Omega_j (p_j - p_i) grad_i W_ij and a = -2 Omega_i sum_j Omega_j grad_i W_ij.
+// For j, grad_j W = -v and p_i - p_j = -dp: the same G term, the opposite a term.
 inline void half_force_terms(const HalfPairList &L, const double *xs, const double *om, const double *p,
-                             double *G, double *a)
+                             double *ga)
 {
   const int nl = L.nlocal;
   const int *jj = L.j.data();
   const double *gg = L.g.data();
-  for (int k = 0; k < 3 * nl; ++k) G[k] = a[k] = 0.0;
+  int zeroed = -1;  // rows 0..zeroed initialised (as in half_div_sweep)
   for (int i = 0; i < nl; ++i) {
+    for (; zeroed < L.jmax[i]; ) {
+      ++zeroed;
+      for (int q = 0; q < 6; ++q) ga[6 * static_cast<size_t>(zeroed) + q] = 0.0;
+    }
     const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
     const double pi = p[i], omi = om[i];
-    double g0 = 0, g1 = 0, g2 = 0, s0 = 0, s1 = 0, s2 = 0;
+    double *gi = ga + 6 * static_cast<size_t>(i);
     const int mm = L.mid[i], e = L.first[i + 1];
     for (int m = L.first[i]; m < e; ++m) {
       const int k = jj[m];
       const double g = gg[m];
       const double v0 = g * (xi - xs[3 * k]), v1 = g * (yi - xs[3 * k + 1]), v2 = g * (zi - xs[3 * k + 2]);
       const double dp = p[k] - pi;
-      const double omk = om[k];
-      const double w0 = omk * v0, w1 = omk * v1, w2 = omk * v2;
-      g0 += w0 * dp; g1 += w1 * dp; g2 += w2 * dp;
-      s0 += w0; s1 += w1; s2 += w2;
+      const double t0 = v0 * dp, t1 = v1 * dp, t2 = v2 * dp;
+      const double w = om[k];
+      gi[0] += w * t0; gi[1] += w * t1; gi[2] += w * t2;
+      gi[3] += w * v0; gi[4] += w * v1; gi[5] += w * v2;
       if (m < mm) {
-        // k: grad_k W = -v and p_i - p_k = -dp: the same G term, the opposite a term
-        const double c0 = omi * v0, c1 = omi * v1, c2 = omi * v2;
-        double *Gk = G + 3 * k, *ak = a + 3 * k;
-        Gk[0] += c0 * dp; Gk[1] += c1 * dp; Gk[2] += c2 * dp;
-        ak[0] -= c0; ak[1] -= c1; ak[2] -= c2;
+        double *gk = ga + 6 * static_cast<size_t>(k);
+        gk[0] += omi * t0; gk[1] += omi * t1; gk[2] += omi * t2;
+        gk[3] -= omi * v0; gk[4] -= omi * v1; gk[5] -= omi * v2;
       }
     }
-    G[3 * i] += g0; G[3 * i + 1] += g1; G[3 * i + 2] += g2;
-    a[3 * i] += s0; a[3 * i + 1] += s1; a[3 * i + 2] += s2;
+  }
+  for (; zeroed < nl - 1; ) {
+    ++zeroed;
+    for (int q = 0; q < 6; ++q) ga[6 * static_cast<size_t>(zeroed) + q] = 0.0;
   }
   for (int i = 0; i < nl; ++i) {
     const double f = -2.0 * om[i];
-    a[3 * i] *= f; a[3 * i + 1] *= f; a[3 * i + 2] *= f;
+    double *gi = ga + 6 * static_cast<size_t>(i);
+    gi[3] *= f; gi[4] *= f; gi[5] *= f;
   }
 }
 

@@ -154,13 +154,14 @@ struct HalfPairList {
   std::vector<int> cfirst, cj;  // candidates of owned i: cj[cfirst[i] .. cfirst[i+1]), all > i
   std::vector<int> first, j;    // pairs inside the support (refreshed by half_geometry)
   std::vector<int> mid;         // [first[i], mid[i]) owned j (scatter), [mid[i], first[i+1]) ghosts
+  std::vector<int> jmax;        // max(i, largest owned j of i): rows a scatter sweep touches
   std::vector<double> g;        // W'(r)/r, grad_i W_ij = g (x_i - x_j)
   std::vector<double> c;        // Laplacian weight lap_ij, then kappa_ij lap_ij (symmetric)
 
   size_t size() const { return j.size(); }
   size_t candidates() const { return cj.size(); }
 
-  // Same binning as PairList::build; xs is a contiguous copy x[3 k + d] of the
+  // Cells as in PairList::build (counting-sorted); xs is a contiguous copy x[3 k + d] of the
   // n_all points (owned first, then ghosts).
   void build(int n_local, int n_all, const double *xs, const int *active, double cut)
   {
@@ -169,6 +170,7 @@ struct HalfPairList {
     cj.clear();
     first.assign(n_local + 1, 0);
     mid.assign(n_local, 0);
+    jmax.assign(n_local, 0);
     j.clear();
     if (n_all == 0) return;
     double lo[3], hi[3];
@@ -187,9 +189,11 @@ struct HalfPairList {
       if (edge < cut) edge = cut;
       inv[d] = 1.0 / edge;
     }
+    // counting sort of the active points by cell: each cell's points contiguous, in
+    // ascending index, with their positions alongside (no linked-list pointer chase)
     const long ncell = static_cast<long>(nb[0]) * nb[1] * nb[2];
-    std::vector<int> head(ncell, -1), next(n_all, -1), cell(n_all);
-    for (int i = n_all - 1; i >= 0; --i) {
+    std::vector<int> cell(n_all), cstart(ncell + 1, 0);
+    for (int i = 0; i < n_all; ++i) {
       if (!active[i]) { cell[i] = -1; continue; }
       int cc[3];
       for (int d = 0; d < 3; ++d) {
@@ -199,9 +203,22 @@ struct HalfPairList {
       }
       const long id = (static_cast<long>(cc[2]) * nb[1] + cc[1]) * nb[0] + cc[0];
       cell[i] = static_cast<int>(id);
-      next[i] = head[id];
-      head[id] = i;
+      cstart[id + 1]++;
     }
+    for (long c = 0; c < ncell; ++c) cstart[c + 1] += cstart[c];
+    const int nact = cstart[ncell];
+    std::vector<int> order(nact), fill(cstart.begin(), cstart.end() - 1);
+    std::vector<double> pos(3 * static_cast<size_t>(nact));
+    for (int i = 0; i < n_all; ++i) {
+      if (cell[i] < 0) continue;
+      const int q = fill[cell[i]]++;
+      order[q] = i;
+      for (int d = 0; d < 3; ++d) pos[3 * q + d] = xs[3 * i + d];
+    }
+    // cur[c]: first entry of cell c with index > the current i (i only grows)
+    std::vector<int> &cur = fill;
+    for (long c = 0; c < ncell; ++c) cur[c] = cstart[c];
+    std::vector<int> ghosts;
     const double cut2 = cut * cut;
     for (int i = 0; i < n_local; ++i) {
       cfirst[i] = static_cast<int>(cj.size());
@@ -209,7 +226,7 @@ struct HalfPairList {
       const long id = cell[i];
       const int cx = id % nb[0], cy = (id / nb[0]) % nb[1], cz = id / (static_cast<long>(nb[0]) * nb[1]);
       const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
-      const size_t start = cj.size();
+      ghosts.clear();
       for (int dz = -1; dz <= 1; ++dz) {
         const int z = cz + dz;
         if (z < 0 || z >= nb[2]) continue;
@@ -219,16 +236,25 @@ struct HalfPairList {
           for (int dx = -1; dx <= 1; ++dx) {
             const int xx = cx + dx;
             if (xx < 0 || xx >= nb[0]) continue;
-            for (int k = head[(static_cast<long>(z) * nb[1] + y) * nb[0] + xx]; k >= 0; k = next[k]) {
-              if (k <= i) continue;  // half: owned-owned once; ghosts (k >= n_local) always
-              const double ddx = xi - xs[3 * k], ddy = yi - xs[3 * k + 1], ddz = zi - xs[3 * k + 2];
-              if (ddx * ddx + ddy * ddy + ddz * ddz < cut2) cj.push_back(k);
+            const long c = (static_cast<long>(z) * nb[1] + y) * nb[0] + xx;
+            // half: only k > i (owned-owned once; ghosts, k >= n_local, always)
+            int q = cur[c];
+            const int e = cstart[c + 1];
+            while (q < e && order[q] <= i) ++q;
+            cur[c] = q;
+            for (; q < e; ++q) {
+              const double ddx = xi - pos[3 * q], ddy = yi - pos[3 * q + 1], ddz = zi - pos[3 * q + 2];
+              if (ddx * ddx + ddy * ddy + ddz * ddz < cut2) {
+                const int k = order[q];
+                if (k < n_local) cj.push_back(k);
+                else ghosts.push_back(k);
+              }
             }
           }
         }
       }
-      // ascending j: owned j (< n_local) come first, then ghosts (see mid)
-      std::sort(cj.begin() + start, cj.end());
+      // owned j (< n_local) first, then ghosts (see mid)
+      cj.insert(cj.end(), ghosts.begin(), ghosts.end());
     }
     cfirst[n_local] = static_cast<int>(cj.size());
     j.resize(cj.size());

@@ -277,3 +277,69 @@ TEST(Physics, PorosityAndPermeability)
 }
 
 }  // namespace
+
+// The fix runs the half-list sweeps (half_geometry, half_divergence_diag, half_apply,
+// half_force_terms); they must give the per-particle sums above to round-off, also for
+// owned particles with ghost neighbours (the last points play ghosts: no row of their
+// own, no scatter to them), with a varying kappa and with a mirror wall.
+namespace {
+void check_half_against_reference(int dim, int nside, int nghost, KernelType kt)
+{
+  Lattice lat(nside, 1.0e-3, dim);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jit(-0.2e-3, 0.2e-3);
+  for (auto &x : lat.x)
+    for (int d = 0; d < dim; ++d) x[d] += jit(rng);
+  const int nall = lat.size(), nl = nall - nghost;
+  const Kernel k(kt, dim, 1.3e-3);
+  const double eta2 = eta2_factor() * k.h * k.h, skin = 0.1e-3;
+  PairList F;  // reference: full list at cut + skin, as the fix used to
+  F.build(nl, nall, lat.x, lat.active.data(), k.support() + skin);
+  F.update_geometry(lat.x, k);
+  std::vector<double> xs(3 * nall);
+  for (int i = 0; i < nall; ++i)
+    for (int d = 0; d < 3; ++d) xs[3 * i + d] = lat.x[i][d];
+  HalfPairList H;
+  H.build(nl, nall, xs.data(), lat.active.data(), k.support() + skin);
+  std::vector<double> S(nl);
+  half_geometry(H, xs.data(), k, eta2, 1.0, lat.vol.data(), S.data());
+  // fields on owned + ghost
+  std::vector<double> om(nall), kap(nall), ss(nall), p(nall), u(3 * nall);
+  for (int i = 0; i < nall; ++i) {
+    om[i] = lat.vol[i] / (0.5 + 0.1 * std::sin(1e3 * lat.x[i][0]));
+    kap[i] = 1e-14 * (1.0 + 0.5 * std::cos(2e3 * lat.x[i][1]));
+    ss[i] = 1e-6 * (1.0 + 0.2 * std::sin(3e3 * lat.x[i][0]));
+    p[i] = 1e5 + 3e7 * lat.x[i][0] - 1e7 * lat.x[i][1] + 5e3 * std::sin(4e3 * lat.x[i][0]);
+    for (int d = 0; d < 3; ++d) u[3 * i + d] = 1e-6 * std::sin(2e3 * lat.x[i][d] + d);
+  }
+  const Plane pl[1] = {{0, -0.4e-3, 2e-7}};
+  std::vector<double> acc(16 * nl), div(nl), diag(nl), lap(nl), ga(6 * nl);
+  half_divergence_diag(H, xs.data(), om.data(), u.data(), dim, pl, 1, k, kap.data(), ss.data(), acc.data(),
+                       div.data(), diag.data());
+  half_apply(H, om.data(), p.data(), ss.data(), lap.data());
+  half_force_terms(H, xs.data(), om.data(), p.data(), ga.data());
+  std::vector<double> coef(F.size());
+  auto uf = [&u](int j, int d) { return u[3 * j + d]; };
+  auto rel = [](double a, double b) { return std::fabs(a - b) / (std::fabs(a) + std::fabs(b) + 1e-300); };
+  for (int i = 0; i < nl; ++i) {
+    EXPECT_LT(rel(S[i], solid_fraction(F, i, lat.vol.data(), k.W(0.0))), 1e-13) << i;
+    const double dg = diffusion_row(F, i, Field(om.data()), Field(kap.data()), ss[i], eta2, coef.data());
+    EXPECT_LT(rel(diag[i], dg), 1e-13) << i;
+    const double ap = apply_row(F, i, coef.data(), Field(p.data()));
+    EXPECT_NEAR(lap[i], ap, 1e-12 * dg * 1e5) << i;
+    const double dv = corrected_divergence(F, i, lat.x, Field(om.data()), uf, dim, pl, 1, &k);
+    EXPECT_NEAR(div[i], dv, 1e-12 * 1e-3) << i;
+    double G[3], a[3];
+    force_terms(F, i, lat.x, Field(om.data()), Field(p.data()), G, a);
+    for (int d = 0; d < dim; ++d) {
+      EXPECT_NEAR(ga[6 * i + d], G[d], 1e-11 * (std::fabs(G[d]) + 1e-3 * 3e7)) << i;
+      EXPECT_NEAR(ga[6 * i + 3 + d], a[d], 1e-12 * (std::fabs(a[d]) + 1e-6)) << i;
+    }
+  }
+}
+}  // namespace
+
+TEST(HalfList, MatchesPerParticleSums3D) { check_half_against_reference(3, 9, 0, KERNEL_WENDLAND_C2); }
+TEST(HalfList, MatchesPerParticleSums3DGhosts) { check_half_against_reference(3, 9, 150, KERNEL_WENDLAND_C2); }
+TEST(HalfList, MatchesPerParticleSumsCubic) { check_half_against_reference(3, 8, 60, KERNEL_CUBIC_SPLINE); }
+TEST(HalfList, MatchesPerParticleSums2D) { check_half_against_reference(2, 20, 40, KERNEL_WENDLAND_C2); }
