@@ -10,9 +10,13 @@
         exact (Gershgorin) limit of the discrete operator; forward p each sub-step
      4. drained particles reset to their pressure, cavitation clamp
      5. gradient and fluid force F_i = -Omega_i G_i, stored and added every step
-   Every owned particle is summed over a full list (owned + ghost neighbours), so
-   nothing is reverse-communicated and the fields do not depend on the number of
-   ranks beyond the order of summation. */
+   Every owned particle gets its complete sums on its own rank (half list: owned pairs
+   once, added to both ends; pairs with a ghost counted from the owned side, see
+   sp_pairlist.h), so nothing is reverse-communicated and the fields do not depend on
+   the number of ranks beyond the order of summation.
+   Cost (bench/porepressure/RESULTS.md): four pair sweeps per update (geometry + S,
+   divergence + diffusion diagonal, diffusion x nsub, force terms), each over the
+   compacted half list on contiguous copies of x and the fields. */
 
 #include "fix_sp_porepressure.h"
 

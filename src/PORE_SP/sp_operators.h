@@ -1,7 +1,8 @@
 // sp_operators.h - the SP sums of PORE_SP for one owned particle i, host-independent.
 //
-// The fix calls these on its pair list; the unit tests call the very same functions
-// on a lattice, so what is verified is what runs. Fields are read through a strided
+// The per-particle functions are the reference forms the unit tests verify on a
+// lattice; the fix runs the half-list sweeps at the end of this file, which the tests
+// check against them (same sums, other order of summation). Fields are read through a strided
 // view, so a column of the fix's per-atom array and a plain vector both work.
 #ifndef PORESP_SP_OPERATORS_H
 #define PORESP_SP_OPERATORS_H

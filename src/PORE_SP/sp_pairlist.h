@@ -11,6 +11,10 @@
 // The list is built at cutoff + skin and reused until the host rebuilds its own
 // lists (ghost indices change then); pair geometry (W, W'/r, r^2) is refreshed from
 // current positions at every use, so pairs in the skin shell simply have W = 0.
+//
+// Two forms: PairList (full, per-particle rows) is the readable reference the unit
+// tests verify the operators with; the fix runs HalfPairList below (each unordered
+// owned pair once), whose sweeps are tested to give the same sums to round-off.
 #ifndef PORESP_SP_PAIRLIST_H
 #define PORESP_SP_PAIRLIST_H
 
