@@ -94,9 +94,7 @@ class FixSPPorePressure : public Fix {
   // drained (porous) walls: sp/wall/servo planes held at a pore pressure (Dirichlet)
   struct DrainedWall { std::string id; class FixSPWallServo *wall; double value; std::string var; };
   std::vector<DrainedWall> drained_walls_;
-  struct ImageSeg { int i, begin, end; double pw; };
   std::vector<PoreSP::ImageTerm> img_;  // image terms of the drained walls (scratch)
-  std::vector<ImageSeg> img_seg_;
 
   // ---- derived ----
   PoreSP::Kernel kernel_;
@@ -111,14 +109,20 @@ class FixSPPorePressure : public Fix {
   bool forces_valid_;
   bigint list_lastcall_;
   bool list_valid_;
-  PoreSP::PairList pairs_;
+  PoreSP::HalfPairList pairs_;   // half list, see sp_pairlist.h
   std::vector<int> active_;
+  // Contiguous copies for the pair sweeps (owned + ghost): positions (3 per atom), and
+  // the communicated fields, refreshed by forward() (owned copied before the exchange,
+  // ghosts by unpack_comm), so they always match the per-atom columns.
+  std::vector<double> xs_, om_, kap_, p_, u_;
   std::vector<double> vol_;      // solid volume of owned + ghost
+  std::vector<double> S_;        // solid fraction of owned (scratch of half_geometry)
   std::vector<double> ss_;       // storage coefficient of owned
-  std::vector<double> lap_;
+  std::vector<double> diag_;     // diagonal of the diffusion rows (volumetric_strain -> diffuse)
+  std::vector<double> div_, divacc_;  // divergence and its 16 sums per owned atom (M, B, diagonal) (scratch)
+  std::vector<double> lap_;      // Laplacian sums of owned (scratch)
   std::vector<int> free_;        // owned, in group, not drained (scratch)
-  std::vector<double> coef_;     // diffusion coefficients per pair (scratch)
-  std::vector<double> surf_;     // surface vectors of owned particles (scratch)      // Laplacian sums of owned (scratch)
+  std::vector<double> gradsurf_; // interior gradient and surface vector, 6 per owned atom (scratch)
   int comm_stage_;               // what pack_comm sends
   int last_nsub_;
   double last_dt_limit_;
@@ -126,6 +130,10 @@ class FixSPPorePressure : public Fix {
   double stats_[10];
   double last_surface_scale_;
   double dt_fluid_;              // undrained stability limit of the DEM step x every [s]
+  std::vector<double> ff_;       // contiguous copy of the fluid force columns (apply_forces)
+  bool ff_valid_;
+  bigint ff_lastcall_;
+  int ff_n_;
 
   // ---- helpers ----
   double number(const char *kw, const char *val);

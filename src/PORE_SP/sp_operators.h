@@ -1,7 +1,8 @@
 // sp_operators.h - the SP sums of PORE_SP for one owned particle i, host-independent.
 //
-// The fix calls these on its pair list; the unit tests call the very same functions
-// on a lattice, so what is verified is what runs. Fields are read through a strided
+// The per-particle functions are the reference forms the unit tests verify on a
+// lattice; the fix runs the half-list sweeps at the end of this file, which the tests
+// check against them (same sums, other order of summation). Fields are read through a strided
 // view, so a column of the fix's per-atom array and a plain vector both work.
 #ifndef PORESP_SP_OPERATORS_H
 #define PORESP_SP_OPERATORS_H
@@ -67,18 +68,20 @@ inline double apply_row(const PairList &L, int i, const double *coef, Field p)
 // and p = p_w on the plane. The images of a particle on the same side as i are never
 // closer than the particle itself, so i's pair list holds every j whose image can be
 // in the support.
-// dirichlet_row appends (j, c') per image in the support, with
+// dirichlet_row appends (i, j, c', p_w) per image in the support, with
 //   c' = Omega_j kappa_ij lap(|x_i - x_j'|) / S_s,i,
 // and returns sum c' (to be added to the diagonal: the explicit step limit of the row
 // stays dt <= 1/diag, since the image terms' absolute weights sum to the same c').
+// It is the per-particle reference; the fix runs half_dirichlet_images below.
 struct ImageTerm {
-  int j;
+  int i, j;
   double c;
+  double pw;
 };
 
 template <class X, class Out>
 inline double dirichlet_row(const PairList &L, int i, const X &x, Field omega, Field kappa, double Ss_i,
-                            double eta2, const Kernel &kern, int axis, double pos, Out &out)
+                            double eta2, const Kernel &kern, int axis, double pos, Out &out, double pw = 0.0)
 {
   const double R = kern.support();
   const double di = x[i][axis] - pos;
@@ -96,7 +99,7 @@ inline double dirichlet_row(const PairList &L, int i, const X &x, Field omega, F
     const double r = std::sqrt(r2);
     const double c = omega[j] * harmonic(ki, kappa[j]) * laplacian_weight(kern.dWdr(r) / r, r2, eta2) / Ss_i;
     if (c == 0.0) continue;
-    out.push_back(ImageTerm{j, c});
+    out.push_back(ImageTerm{i, j, c, pw});
     diag += c;
   }
   return diag;
@@ -280,6 +283,342 @@ inline void force_terms(const PairList &L, int i, const X &x, Field omega, Field
 // where the kernel is truncated. The symmetric gradient splits exactly into
 //   -Omega_i G_i = -Omega_i sum_j Omega_j (p_j - p_i) grad_i W_ij + (p_i - p_ref) a_i,
 // an interior gradient term and the surface traction (p_i - p_ref) a_i.
+
+// =================================================================================
+// Half-list sweeps: what the fix runs (HalfPairList, sp_pairlist.h). Each computes, for
+// all owned particles at once, the same sums as the per-particle functions above (the
+// unit tests check they agree to round-off), but evaluates each pair term once and adds
+// it to both ends. Only the order of summation (and where a common factor such as
+// 1/S_s,i is applied) differs. Positions and fields are contiguous copies (xs[3k + d],
+// om[k], ...) of owned + ghost particles, so the pair loops gather from small dense
+// arrays instead of chasing LIGGGHTS' row pointers. Scatter goes to owned j only
+// ([first[i], mid[i])); pairs with a ghost j ([mid[i], first[i+1])) count for i only.
+
+// Geometry + solid fraction in one sweep over the candidates: keeps the pairs inside
+// the support (compacted into L.j/g/c; skin-shell pairs add exactly zero to every sum),
+// stores g = W'/r and c = cscale * lap_ij, and S_i = V_i W(0) + sum_j V_j W_ij.
+inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern, double eta2,
+                          double cscale, const double *vol, double *S)
+{
+  const int nl = L.nlocal;
+  const double cut2 = kern.support() * kern.support();
+  const double W0 = kern.W(0.0);
+  for (int i = 0; i < nl; ++i) S[i] = vol[i] * W0;
+  int *jj = L.j.data();
+  double *gg = L.g.data(), *cc = L.c.data();
+  int n = 0;
+  for (int i = 0; i < nl; ++i) {
+    L.first[i] = n;
+    const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2], vi = vol[i];
+    double si = 0.0;
+    int top = i;
+    const int e = L.cfirst[i + 1];
+    int m = L.cfirst[i];
+    // owned j (< nl) first: scatter to both ends
+    for (; m < e; ++m) {
+      const int k = L.cj[m];
+      if (k >= nl) break;
+      const double dx = xi - xs[3 * k], dy = yi - xs[3 * k + 1], dz = zi - xs[3 * k + 2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= cut2) continue;
+      double w, g;
+      kern.eval_g(std::sqrt(r2), w, g);
+      jj[n] = k;
+      gg[n] = g;
+      cc[n] = cscale * laplacian_weight(g, r2, eta2);
+      ++n;
+      si += vol[k] * w;
+      S[k] += vi * w;
+      top = std::max(top, k);
+    }
+    L.mid[i] = n;
+    L.jmax[i] = top;
+    for (; m < e; ++m) {  // ghosts: i only
+      const int k = L.cj[m];
+      const double dx = xi - xs[3 * k], dy = yi - xs[3 * k + 1], dz = zi - xs[3 * k + 2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= cut2) continue;
+      double w, g;
+      kern.eval_g(std::sqrt(r2), w, g);
+      jj[n] = k;
+      gg[n] = g;
+      cc[n] = cscale * laplacian_weight(g, r2, eta2);
+      ++n;
+      si += vol[k] * w;
+    }
+    S[i] += si;
+  }
+  L.first[nl] = n;
+}
+
+// Mirror-image term of source particle j for receiving particle i across plane pl
+// (see Plane and corrected_divergence), added to acc = {M (6, upper), B (9, row-major)}.
+inline void mirror_term(const double *xi, const double *ui, const double *xj, const double *uj,
+                        double omj, const Plane &pl, const Kernel &kern, int dim, double *acc)
+{
+  const double supp = kern.support();
+  if (std::fabs(xi[pl.axis] - pl.pos) >= supp) return;
+  double xm[3] = {xj[0], xj[1], xj[2]};
+  xm[pl.axis] = 2.0 * pl.pos - xm[pl.axis];
+  const double r0 = xi[0] - xm[0], r1 = xi[1] - xm[1], r2 = (dim == 3) ? xi[2] - xm[2] : 0.0;
+  const double rr = r0 * r0 + r1 * r1 + r2 * r2;
+  if (rr >= supp * supp || rr <= 0.0) return;
+  const double rn = std::sqrt(rr);
+  const double a = omj * kern.dWdr(rn) / rn;
+  const double a0 = a * r0, a1 = a * r1, a2 = a * r2;
+  acc[0] -= a0 * r0; acc[1] -= a0 * r1; acc[2] -= a0 * r2;
+  acc[3] -= a1 * r1; acc[4] -= a1 * r2; acc[5] -= a2 * r2;
+  double um[3] = {uj[0], uj[1], (dim == 3) ? uj[2] : 0.0};
+  um[pl.axis] = pl.du;
+  const double d0 = um[0] - ui[0], d1 = um[1] - ui[1], d2 = um[2] - ((dim == 3) ? ui[2] : 0.0);
+  acc[6] += d0 * a0; acc[7] += d0 * a1; acc[8] += d0 * a2;
+  acc[9] += d1 * a0; acc[10] += d1 * a1; acc[11] += d1 * a2;
+  acc[12] += d2 * a0; acc[13] += d2 * a1; acc[14] += d2 * a2;
+}
+
+// Pair loop of half_divergence_diag. Per atom 16 sums: M (6, upper, stored negated
+// terms), B (9, row-major) and the diffusion diagonal (slot 15). The pair term T is
+// the same for both ends (r_ki = -r, grad_k W = -v, u_i - u_k = -d: the products do
+// not change sign; c_ij is symmetric), only its weight differs (Omega_k for i,
+// Omega_i for k), so both ends add w * T[0..15]. The dimension and the kappa branch are template arguments so
+// that the hottest loop of the fix carries no tests. acc rows are zeroed just ahead of
+// their first use (rows > i are only touched by the owned j of the sorted lists).
+template <bool D3, bool KAPPA>
+inline void half_div_sweep(HalfPairList &L, const double *xs, const double *om, const double *u,
+                           const double *kappa, double *acc)
+{
+  const int nl = L.nlocal;
+  const int *jj = L.j.data();
+  const double *gg = L.g.data();
+  double *cc = L.c.data();
+  int zeroed = -1;  // acc rows 0..zeroed are initialised
+  for (int i = 0; i < nl; ++i) {
+    const int f = L.first[i], mm = L.mid[i], e = L.first[i + 1];
+    const int top = L.jmax[i];
+    for (; zeroed < top; ) {
+      ++zeroed;
+      for (int q = 0; q < 16; ++q) acc[16 * static_cast<size_t>(zeroed) + q] = 0.0;
+    }
+    const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
+    const double omi = om[i];
+    const double ki = KAPPA ? kappa[i] : 0.0;
+    const double ui0 = u[3 * i], ui1 = u[3 * i + 1], ui2 = D3 ? u[3 * i + 2] : 0.0;
+    // i's sums are added in place (its row is hot in L1); the 16 adjacent updates of
+    // a row are written out so that the compiler packs them two by two
+    double *ai = acc + 16 * static_cast<size_t>(i);
+    for (int m = f; m < e; ++m) {
+      const int k = jj[m];
+      const double g = gg[m];
+      const double r0 = xi - xs[3 * k], r1 = yi - xs[3 * k + 1], r2 = D3 ? zi - xs[3 * k + 2] : 0.0;
+      const double v0 = g * r0, v1 = g * r1, v2 = g * r2;
+      const double d0 = u[3 * k] - ui0, d1 = u[3 * k + 1] - ui1, d2 = D3 ? u[3 * k + 2] - ui2 : 0.0;
+      double c = cc[m];
+      if (KAPPA) { c *= harmonic(ki, kappa[k]); cc[m] = c; }
+      const double t0 = -(v0 * r0), t1 = -(v0 * r1), t2 = -(v0 * r2), t3 = -(v1 * r1), t4 = -(v1 * r2),
+                   t5 = -(v2 * r2), t6 = d0 * v0, t7 = d0 * v1, t8 = d0 * v2, t9 = d1 * v0, t10 = d1 * v1,
+                   t11 = d1 * v2, t12 = d2 * v0, t13 = d2 * v1, t14 = d2 * v2, t15 = c;
+      const double w = om[k];
+      ai[0] += w * t0; ai[1] += w * t1; ai[2] += w * t2; ai[3] += w * t3;
+      ai[4] += w * t4; ai[5] += w * t5; ai[6] += w * t6; ai[7] += w * t7;
+      ai[8] += w * t8; ai[9] += w * t9; ai[10] += w * t10; ai[11] += w * t11;
+      ai[12] += w * t12; ai[13] += w * t13; ai[14] += w * t14; ai[15] += w * t15;
+      if (m < mm) {
+        double *ak = acc + 16 * static_cast<size_t>(k);
+        ak[0] += omi * t0; ak[1] += omi * t1; ak[2] += omi * t2; ak[3] += omi * t3;
+        ak[4] += omi * t4; ak[5] += omi * t5; ak[6] += omi * t6; ak[7] += omi * t7;
+        ak[8] += omi * t8; ak[9] += omi * t9; ak[10] += omi * t10; ak[11] += omi * t11;
+        ak[12] += omi * t12; ak[13] += omi * t13; ak[14] += omi * t14; ak[15] += omi * t15;
+      }
+    }
+  }
+  for (; zeroed < nl - 1; ) {
+    ++zeroed;
+    for (int q = 0; q < 16; ++q) acc[16 * static_cast<size_t>(zeroed) + q] = 0.0;
+  }
+}
+
+// One sweep for the strain measure and the diffusion operator (both need Omega of the
+// neighbours, nothing of the new pressure):
+//  - if div != nullptr: corrected divergence of u (corrected_divergence), div[i];
+//    acc is scratch of 16 nlocal doubles;
+//  - if kappa != nullptr: c_ij *= harmonic(kappa_i, kappa_j) (Kozeny-Carman; with a
+//    constant permeability the harmonic mean is a constant, folded into cscale by
+//    half_geometry);
+//  - diag[i] = sum_j Omega_j c_ij / Ss[i], the diagonal of diffusion row i.
+inline void half_divergence_diag(HalfPairList &L, const double *xs, const double *om, const double *u,
+                                 int dim, const Plane *planes, int nplanes, const Kernel &kern,
+                                 const double *kappa, const double *Ss, double *acc, double *div,
+                                 double *diag)
+{
+  const int nl = L.nlocal;
+  if (!div) {
+    const int *jj = L.j.data();
+    double *cc = L.c.data();
+    for (int i = 0; i < nl; ++i) diag[i] = 0.0;
+    for (int i = 0; i < nl; ++i) {
+      const double omi = om[i];
+      const double ki = kappa ? kappa[i] : 0.0;
+      double dg = 0.0;
+      const int mm = L.mid[i], e = L.first[i + 1];
+      for (int m = L.first[i]; m < e; ++m) {
+        const int k = jj[m];
+        double c = cc[m];
+        if (kappa) { c *= harmonic(ki, kappa[k]); cc[m] = c; }
+        dg += om[k] * c;
+        if (m < mm) diag[k] += omi * c;
+      }
+      diag[i] += dg;
+    }
+    for (int i = 0; i < nl; ++i) diag[i] /= Ss[i];
+    return;
+  }
+  if (dim == 3) {
+    if (kappa) half_div_sweep<true, true>(L, xs, om, u, kappa, acc);
+    else half_div_sweep<true, false>(L, xs, om, u, kappa, acc);
+  } else {
+    if (kappa) half_div_sweep<false, true>(L, xs, om, u, kappa, acc);
+    else half_div_sweep<false, false>(L, xs, om, u, kappa, acc);
+  }
+  if (nplanes > 0) {
+    // wall images (see corrected_divergence): the particle's own image, then its
+    // candidate neighbours (the list at cut + skin, as the per-particle form)
+    for (int i = 0; i < nl; ++i) {
+      for (int p = 0; p < nplanes; ++p)
+        mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * i, u + 3 * i, om[i], planes[p], kern, dim, acc + 16 * i);
+      for (int m = L.cfirst[i]; m < L.cfirst[i + 1]; ++m) {
+        const int k = L.cj[m];
+        for (int p = 0; p < nplanes; ++p) {
+          mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * k, u + 3 * k, om[k], planes[p], kern, dim, acc + 16 * i);
+          if (k < nl)
+            mirror_term(xs + 3 * k, u + 3 * k, xs + 3 * i, u + 3 * i, om[i], planes[p], kern, dim, acc + 16 * k);
+        }
+      }
+    }
+  }
+  for (int i = 0; i < nl; ++i) {
+    const double *a = acc + 16 * static_cast<size_t>(i);
+    diag[i] = a[15] / Ss[i];
+    // a[0..5]: upper triangle of M = -sum Omega g r (x) r (T held the negated terms)
+    const double M[3][3] = {{a[0], a[1], a[2]}, {a[1], a[3], a[4]}, {a[2], a[4], a[5]}};
+    const double B[3][3] = {{a[6], a[7], a[8]}, {a[9], a[10], a[11]}, {a[12], a[13], a[14]}};
+    double Lc[3][3];
+    invert_correction(M, dim, Lc);
+    double d = 0.0;
+    for (int p = 0; p < dim; ++p)
+      for (int q = 0; q < dim; ++q) d += B[p][q] * Lc[q][p];
+    div[i] = d;
+  }
+}
+
+// One application of the diffusion operator: out[i] = sum_j Omega_j c_ij (p_j - p_i) / Ss[i]
+// (= apply_row with the coefficients of diffusion_row). c_ij is symmetric, so the flux
+// Omega_i Omega_j c_ij (p_j - p_i) leaves j exactly as it enters i.
+inline void half_apply(const HalfPairList &L, const double *om, const double *p, const double *Ss, double *out)
+{
+  const int nl = L.nlocal;
+  const int *jj = L.j.data();
+  const double *cc = L.c.data();
+  for (int i = 0; i < nl; ++i) out[i] = 0.0;
+  for (int i = 0; i < nl; ++i) {
+    const double pi = p[i], omi = om[i];
+    double acc = 0.0;
+    const int mm = L.mid[i], e = L.first[i + 1];
+    int m = L.first[i];
+    for (; m < mm; ++m) {
+      const int k = jj[m];
+      const double t = cc[m] * (p[k] - pi);
+      acc += om[k] * t;
+      out[k] -= omi * t;
+    }
+    for (; m < e; ++m) {
+      const int k = jj[m];
+      acc += om[k] * (cc[m] * (p[k] - pi));
+    }
+    out[i] += acc;
+  }
+  for (int i = 0; i < nl; ++i) out[i] /= Ss[i];
+}
+
+// dirichlet_row for all owned particles on the half list, appended to out: for owned i,
+// its own image and the images of its candidate neighbours k (owned k > i and ghosts),
+// and for owned k the image of i in k's row. Same terms as the per-particle form
+// (unit test HalfList.DrainedWallImages), in a different order.
+template <class Out>
+inline void half_dirichlet_images(const HalfPairList &L, const double *xs, const double *om, const double *kappa,
+                                  const double *Ss, double eta2, const Kernel &kern, int axis, double pos,
+                                  double pw, Out &out)
+{
+  const double R = kern.support(), R2 = R * R;
+  auto term = [&](int a, int b) {
+    // image of b across the plane, seen from a
+    double r2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double xb = (d == axis) ? 2.0 * pos - xs[3 * b + d] : xs[3 * b + d];
+      r2 += (xs[3 * a + d] - xb) * (xs[3 * a + d] - xb);
+    }
+    if (r2 >= R2 || r2 <= 0.0) return;
+    const double r = std::sqrt(r2);
+    const double c = om[b] * harmonic(kappa[a], kappa[b]) * laplacian_weight(kern.dWdr(r) / r, r2, eta2) / Ss[a];
+    if (c != 0.0) out.push_back(ImageTerm{a, b, c, pw});
+  };
+  const int nl = L.nlocal;
+  for (int i = 0; i < nl; ++i) {
+    const double di = xs[3 * i + axis] - pos;
+    const bool near_i = std::fabs(di) < R;
+    if (near_i) term(i, i);
+    for (int m = L.cfirst[i]; m < L.cfirst[i + 1]; ++m) {
+      const int k = L.cj[m];
+      if (near_i) term(i, k);
+      if (k < nl && std::fabs(xs[3 * k + axis] - pos) < R) term(k, i);
+    }
+  }
+}
+
+// force_terms for all owned particles, into ga[6 i ..] = {G (3), a (3)}:
+// G = sum_j Omega_j (p_j - p_i) grad_i W_ij and a = -2 Omega_i sum_j Omega_j grad_i W_ij.
+// For j, grad_j W = -v and p_i - p_j = -dp: the same G term, the opposite a term.
+inline void half_force_terms(const HalfPairList &L, const double *xs, const double *om, const double *p,
+                             double *ga)
+{
+  const int nl = L.nlocal;
+  const int *jj = L.j.data();
+  const double *gg = L.g.data();
+  int zeroed = -1;  // rows 0..zeroed initialised (as in half_div_sweep)
+  for (int i = 0; i < nl; ++i) {
+    for (; zeroed < L.jmax[i]; ) {
+      ++zeroed;
+      for (int q = 0; q < 6; ++q) ga[6 * static_cast<size_t>(zeroed) + q] = 0.0;
+    }
+    const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
+    const double pi = p[i], omi = om[i];
+    double *gi = ga + 6 * static_cast<size_t>(i);
+    const int mm = L.mid[i], e = L.first[i + 1];
+    for (int m = L.first[i]; m < e; ++m) {
+      const int k = jj[m];
+      const double g = gg[m];
+      const double v0 = g * (xi - xs[3 * k]), v1 = g * (yi - xs[3 * k + 1]), v2 = g * (zi - xs[3 * k + 2]);
+      const double dp = p[k] - pi;
+      const double t0 = v0 * dp, t1 = v1 * dp, t2 = v2 * dp;
+      const double w = om[k];
+      gi[0] += w * t0; gi[1] += w * t1; gi[2] += w * t2;
+      gi[3] += w * v0; gi[4] += w * v1; gi[5] += w * v2;
+      if (m < mm) {
+        double *gk = ga + 6 * static_cast<size_t>(k);
+        gk[0] += omi * t0; gk[1] += omi * t1; gk[2] += omi * t2;
+        gk[3] -= omi * v0; gk[4] -= omi * v1; gk[5] -= omi * v2;
+      }
+    }
+  }
+  for (; zeroed < nl - 1; ) {
+    ++zeroed;
+    for (int q = 0; q < 6; ++q) ga[6 * static_cast<size_t>(zeroed) + q] = 0.0;
+  }
+  for (int i = 0; i < nl; ++i) {
+    const double f = -2.0 * om[i];
+    double *gi = ga + 6 * static_cast<size_t>(i);
+    gi[3] *= f; gi[4] *= f; gi[5] *= f;
+  }
+}
 
 }  // namespace PoreSP
 

@@ -86,14 +86,18 @@ inline double terzaghi_degree(double T, int nterms = 200)
 }
 
 // Undrained stiffening (PHYSICS 5): the fluid adds the volumetric stiffness
-// K_f/n (alpha^2/S_s in general). A particle of radius r, density rho then sees a
-// p-wave speed c = sqrt(K/rho); the explicit DEM step must stay below
-// C r / c. The coefficient is the Rayleigh-type 0.2 of granular practice scaled to
-// the kernel neighbourhood; it is checked by the stability test of the project.
-inline double fluid_stable_dt(double r_min, double rho, double alpha, double Ss, double coeff = 0.2)
+// K_f/n (alpha^2/S_s in general), a p-wave speed c = sqrt(K/rho). The fluid pressure is
+// a kernel sum, so it cannot stiffen modes shorter than the kernel: the fastest mode
+// it adds has a half-wavelength of about the support 2h, omega = c pi / (2h), and an
+// explicit update every N steps is a leapfrog step of N dt on it, stable while
+// N dt < 2 / omega = (4 / pi) h / c. The default coefficient 1 keeps a margin below
+// 4/pi. Measured on the Terzaghi column (h = 1.2 mm, K = 2e6 Pa, rho = 2600): stable at
+// 1.9x this limit, the first noise at 3.7x, the unstable-coupling ERROR at 7.4x. (The
+// grain-scale Rayleigh form 0.2 r sqrt(rho/K) used before was 15-30x too strict.)
+inline double fluid_stable_dt(double h, double rho, double alpha, double Ss, double coeff = 1.0)
 {
   const double K = alpha * alpha / Ss;
-  return coeff * r_min * std::sqrt(rho / K);
+  return coeff * h * std::sqrt(rho / K);
 }
 
 }  // namespace PoreSP

@@ -142,7 +142,7 @@ poresp_deck_test(NAME pp_terzaghi_np2 DECK ${EX}/terzaghi/load.in NP 2 VARS coup
 set_tests_properties(pp_terzaghi_np2 PROPERTIES FIXTURES_REQUIRED "oedo_pack;terzaghi_np1")
 
 # Stability (PHYSICS 5): water (K_f/n = 22 GPa) on the soft test pack with a DEM step
-# 300x above the undrained limit. The run must warn with a suggested step and then stop
+# 24x above the undrained estimate. The run must warn with a suggested step and then stop
 # with an ERROR instead of blowing the pack apart.
 poresp_deck_test(NAME pp_unstable DECK box_skempton.in VARS Kf=2.2e9 perm=1e-17 every=5 nrun=3000
                  FILES ${EX}/terzaghi/materials.inc box_walls.inc ${CASES}/pp_box_prep/box.restart
