@@ -33,13 +33,13 @@ inline double norm3(const double *a) { return std::sqrt(dot3(a, a)); }
 // Same first-order rotation LIGGGHTS and LAMMPS use for the shear history.
 inline void rotate_into_plane(double *s, const double *n)
 {
-  const double mag0 = norm3(s);
-  if (mag0 == 0.0) return;
+  const double m0sq = dot3(s, s);
+  if (m0sq == 0.0) return;
   const double sn = dot3(s, n);
   for (int k = 0; k < 3; ++k) s[k] -= sn * n[k];
-  const double mag1 = norm3(s);
-  if (mag1 > 0.0) {
-    const double scale = mag0 / mag1;
+  const double m1sq = dot3(s, s);
+  if (m1sq > 0.0) {
+    const double scale = std::sqrt(m0sq / m1sq);  // |s| before / after
     for (int k = 0; k < 3; ++k) s[k] *= scale;
   }
 }
@@ -62,7 +62,8 @@ inline void kinematics(const double *xa, const double *xb, const double *va, con
 {
   double r[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
   k.d = norm3(r);
-  for (int c = 0; c < 3; ++c) k.n[c] = r[c] / k.d;
+  const double inv_d = 1.0 / k.d;
+  for (int c = 0; c < 3; ++c) k.n[c] = r[c] * inv_d;
   k.la = k.d * ra / (ra + rb);
   k.lb = k.d - k.la;
   double ca[3], cb[3], arm_a[3], arm_b[3];
@@ -109,7 +110,23 @@ struct ContactParams {
   double kn, kt;        // linear: spring constants [N/m]
   double beta;          // damping from restitution: ln e / sqrt(ln^2 e + pi^2) (<= 0)
   double mu;            // Coulomb friction coefficient
+  // derived by contact_prepare(): dashpot gamma = cgn sqrt(a m*) (Hertz, a = contact
+  // radius) or cgn sqrt(m*) (linear); the same with cgt for the tangential one
+  double cgn, cgt;
 };
+
+// Fill the derived constants of p (call after setting model, Ystar, Gstar, kn, kt, beta).
+inline void contact_prepare(ContactParams &p)
+{
+  if (p.model == HERTZ) {
+    const double c = -2.0 * std::sqrt(5.0 / 6.0) * p.beta;
+    p.cgn = c * std::sqrt(2.0 * p.Ystar);  // sqrt(Sn m*) = sqrt(2 Y* a m*)
+    p.cgt = c * std::sqrt(8.0 * p.Gstar);  // sqrt(St m*) = sqrt(8 G* a m*)
+  } else {
+    p.cgn = -2.0 * p.beta * std::sqrt(p.kn);
+    p.cgt = -2.0 * p.beta * std::sqrt(p.kt);
+  }
+}
 
 // Effective moduli for two grains of the same material (E, nu), as in LIGGGHTS:
 // Y* = E / (2 (1 - nu^2)),  G* = G / (2 (2 - nu)) with G = E / (2 (1 + nu)).
@@ -137,20 +154,19 @@ inline void contact(const Kinematics &k, double overlap, double Reff, double mef
   double kn, kt, gn, gt, fel;
   if (p.model == HERTZ) {
     const double a = std::sqrt(Reff * overlap);  // contact radius
-    const double Sn = 2.0 * p.Ystar * a;
-    const double St = 8.0 * p.Gstar * a;
     kn = 4.0 / 3.0 * p.Ystar * a;  // F = kn * overlap = 4/3 Y* sqrt(R) d^1.5
-    kt = St;
-    const double c = -2.0 * std::sqrt(5.0 / 6.0) * p.beta;
-    gn = c * std::sqrt(Sn * meff);
-    gt = c * std::sqrt(St * meff);
+    kt = 8.0 * p.Gstar * a;        // St
+    const double sam = std::sqrt(a * meff);
+    gn = p.cgn * sam;
+    gt = p.cgt * sam;
     fel = kn * overlap;
     out.energy = 0.4 * fel * overlap;  // integral of kn(d) d  =  2/5 F d
   } else {
     kn = p.kn;
     kt = p.kt;
-    gn = -2.0 * p.beta * std::sqrt(kn * meff);
-    gt = -2.0 * p.beta * std::sqrt(kt * meff);
+    const double sm = std::sqrt(meff);
+    gn = p.cgn * sm;
+    gt = p.cgt * sm;
     fel = kn * overlap;
     out.energy = 0.5 * fel * overlap;
   }
@@ -162,10 +178,11 @@ inline void contact(const Kinematics &k, double overlap, double Reff, double mef
   for (int c = 0; c < 3; ++c) shear[c] += k.vt[c] * dt;
   double ft[3];
   for (int c = 0; c < 3; ++c) ft[c] = -kt * shear[c] - gt * k.vt[c];
-  const double ftmag = norm3(ft);
+  const double ftsq = dot3(ft, ft);
   const double fcrit = p.mu * fn;
-  if (ftmag > fcrit) {
+  if (ftsq > fcrit * fcrit) {
     // sliding: cap at the Coulomb limit; set the spring to what the capped force implies
+    const double ftmag = std::sqrt(ftsq);
     const double s = (ftmag > 0.0) ? fcrit / ftmag : 0.0;
     for (int c = 0; c < 3; ++c) {
       ft[c] *= s;
@@ -229,40 +246,71 @@ struct BondResult {
   double energy;    // elastic energy stored in the bond
 };
 
+// Per-bond constants: everything of PC04 eq. 2-5 that depends only on the two grains
+// (radii, masses) and the type-pair parameters. The adapter computes them when its bond
+// list is built (each reneighbouring) instead of every step.
+struct BondConst {
+  double knA, ksA;   // normal, shear stiffness of the bond [N/m]
+  double knI, ksJ;   // bending, twisting stiffness [N m]
+  double cn, cs;     // dashpots 2 damp sqrt(k A m*) [N s/m]
+  double invA, R_I;  // 1/A and R/I for the stresses of eq. 5 (R/J = R/I / 2)
+};
+
+inline void bond_prepare(const BondParams &p, const BondGeom &g, double meff, BondConst &c)
+{
+  c.knA = g.kn * g.A;
+  c.ksA = g.ks * g.A;
+  c.knI = g.kn * g.I;
+  c.ksJ = g.ks * g.J;
+  c.cn = 2.0 * p.damp * std::sqrt(c.knA * meff);
+  c.cs = 2.0 * p.damp * std::sqrt(c.ksA * meff);
+  c.invA = 1.0 / g.A;
+  c.R_I = g.R / g.I;
+}
+
+inline void bond_prepare(const BondParams &p, double ra, double rb, double meff, BondConst &c)
+{
+  BondGeom g;
+  bond_geometry(p, ra, rb, g);
+  bond_prepare(p, g, meff, c);
+}
+
 // Advance one bond by one step (PC04 eq. 2-4): the normal force follows the
 // total stretch (equal to the increments for a straight bond, and free of drift),
 // shear force, twisting and bending moments are incremental in the rotating frame.
 // energy = false skips the elastic energy (out.energy = 0): only needed for compute pe.
-inline void bond_update(const Kinematics &k, const BondGeom &g, const BondParams &p, double meff,
-                        double dt, BondState &s, BondResult &out, bool energy = true)
+inline void bond_step(const Kinematics &k, const BondConst &c, const BondParams &p, double dt,
+                      BondState &s, BondResult &out, bool energy = true)
 {
-  const double stretch = k.d - s.L0;          // > 0 in tension
-  const double fn_el = -g.kn * g.A * stretch;  // along n, on b
+  const double stretch = k.d - s.L0;     // > 0 in tension
+  const double fn_el = -c.knA * stretch;  // along n, on b
   rotate_into_plane(s.Fs, k.n);
-  for (int c = 0; c < 3; ++c) s.Fs[c] -= g.ks * g.A * k.vt[c] * dt;
+  const double ksAdt = c.ksA * dt;
+  for (int q = 0; q < 3; ++q) s.Fs[q] -= ksAdt * k.vt[q];
   if (p.mode == BOND_PARALLEL) {
     rotate_into_plane(s.Mb, k.n);
-    s.Mt -= g.ks * g.J * k.wn * dt;
-    for (int c = 0; c < 3; ++c) s.Mb[c] -= g.kn * g.I * k.ws[c] * dt;
+    s.Mt -= c.ksJ * k.wn * dt;
+    const double knIdt = c.knI * dt;
+    for (int q = 0; q < 3; ++q) s.Mb[q] -= knIdt * k.ws[q];
   } else {
     s.Mt = 0.0;
     s.Mb[0] = s.Mb[1] = s.Mb[2] = 0.0;
   }
   // dashpots (not stored, not part of the strength check)
-  const double cn = 2.0 * p.damp * std::sqrt(g.kn * g.A * meff);
-  const double cs = 2.0 * p.damp * std::sqrt(g.ks * g.A * meff);
-  const double fn = fn_el - cn * k.vn;
-  for (int c = 0; c < 3; ++c) {
-    out.F[c] = fn * k.n[c] + s.Fs[c] - cs * k.vt[c];
-    out.M[c] = s.Mt * k.n[c] + s.Mb[c];
+  const double fn = fn_el - c.cn * k.vn;
+  for (int q = 0; q < 3; ++q) {
+    out.F[q] = fn * k.n[q] + s.Fs[q] - c.cs * k.vt[q];
+    out.M[q] = s.Mt * k.n[q] + s.Mb[q];
   }
 
   // PC04 eq. 5: sigma_max = -Fn/A + |Mb| R / I, tau_max = |Fs|/A + |Mt| R / J
-  const double Fs_mag = norm3(s.Fs);
-  const double Mb_mag = norm3(s.Mb);
-  const double sigma_bar = -fn_el / g.A;  // mean normal stress, tension > 0
-  out.sigma = sigma_bar + Mb_mag * g.R / g.I;
-  out.tau = Fs_mag / g.A + std::fabs(s.Mt) * g.R / g.J;
+  const double Fs_sq = dot3(s.Fs, s.Fs);
+  const double Mb_sq = dot3(s.Mb, s.Mb);
+  const double Fs_mag = std::sqrt(Fs_sq);
+  const double Mb_mag = std::sqrt(Mb_sq);
+  const double sigma_bar = -fn_el * c.invA;  // mean normal stress, tension > 0
+  out.sigma = sigma_bar + Mb_mag * c.R_I;
+  out.tau = Fs_mag * c.invA + std::fabs(s.Mt) * (0.5 * c.R_I);
   out.strength_s = p.coh - sigma_bar * p.tanphi;
   const double Bt = out.sigma / p.sigma_t;
   double Bs;
@@ -281,8 +329,17 @@ inline void bond_update(const Kinematics &k, const BondGeom &g, const BondParams
     out.energy = 0.0;
     return;
   }
-  out.energy = 0.5 * fn_el * fn_el / (g.kn * g.A) + 0.5 * Fs_mag * Fs_mag / (g.ks * g.A) +
-               0.5 * s.Mt * s.Mt / (g.ks * g.J) + 0.5 * Mb_mag * Mb_mag / (g.kn * g.I);
+  out.energy = 0.5 * fn_el * fn_el / c.knA + 0.5 * Fs_sq / c.ksA + 0.5 * s.Mt * s.Mt / c.ksJ +
+               0.5 * Mb_sq / c.knI;
+}
+
+// One bond step from the raw parameters (constants derived on the spot).
+inline void bond_update(const Kinematics &k, const BondGeom &g, const BondParams &p, double meff,
+                        double dt, BondState &s, BondResult &out, bool energy = true)
+{
+  BondConst c;
+  bond_prepare(p, g, meff, c);
+  bond_step(k, c, p, dt, s, out, energy);
 }
 
 }  // namespace BondGran

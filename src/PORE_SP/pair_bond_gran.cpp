@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 
 #include "atom.h"
 #include "comm.h"
@@ -37,7 +38,7 @@ const double PI = 3.14159265358979323846;
    ====================================================================== */
 
 FixBondGranStore::FixBondGranStore(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), data(NULL), peratom(NULL), bonds_created(0), evfp(NULL)
+    : Fix(lmp, narg, arg), owner(NULL), data(NULL), peratom(NULL), bonds_created(0), evfp(NULL)
 {
   if (narg < 5) error->all(FLERR, "Illegal fix bond/gran/store command (created by pair bond/gran)");
   maxbond = atoi(arg[3]);
@@ -79,11 +80,27 @@ FixBondGranStore::~FixBondGranStore()
   if (evfp) fclose(evfp);
 }
 
-int FixBondGranStore::setmask() { return FixConst::END_OF_STEP; }
+int FixBondGranStore::setmask()
+{
+  return FixConst::END_OF_STEP | FixConst::PRE_EXCHANGE | FixConst::MIN_PRE_EXCHANGE;
+}
 
 void FixBondGranStore::init() {}
 
-// per-atom dump columns; also refreshed by compute_vector so thermo at any step is current
+// Between two reneighbourings the pair keeps the state in its own per-rank arrays; the
+// rows are brought up to date before atoms migrate or sort (pre_exchange), before
+// restart packing, and after each run (so commands between runs see current rows).
+void FixBondGranStore::sync_rows()
+{
+  if (owner && owner->state_live()) owner->sync_to_store();
+}
+void FixBondGranStore::setup_pre_exchange() { sync_rows(); }
+void FixBondGranStore::pre_exchange() { sync_rows(); }
+void FixBondGranStore::min_setup_pre_exchange() { sync_rows(); }
+void FixBondGranStore::min_pre_exchange() { sync_rows(); }
+
+// per-atom dump columns: kept current by the pair (bond counts when bonds form or break,
+// contacts at every compute) and by unpack_exchange
 void FixBondGranStore::update_peratom()
 {
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -94,13 +111,13 @@ void FixBondGranStore::update_peratom()
   }
 }
 
-void FixBondGranStore::end_of_step()
+void FixBondGranStore::end_of_step() { flush_events(); }
+
+void FixBondGranStore::post_run()
 {
-  update_peratom();
+  sync_rows();
   flush_events();
 }
-
-void FixBondGranStore::post_run() { flush_events(); }
 
 // Break events are written by rank 0 as CSV (ParaView: CSV reader + Table To Points).
 void FixBondGranStore::flush_events()
@@ -139,8 +156,8 @@ void FixBondGranStore::flush_events()
 double FixBondGranStore::compute_vector(int n)
 {
   double mine = 0.0, all = 0.0;
-  const int col[4] = {H_NB, H_BROKEN_T, H_BROKEN_S, H_NC};
-  for (int i = 0; i < atom->nlocal; ++i) mine += data[i][col[n]];
+  if (!owner) update_peratom();  // no pair computing: the rows are the reference
+  for (int i = 0; i < atom->nlocal; ++i) mine += peratom[i][n];
   MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return 0.5 * all;
 }
@@ -172,6 +189,9 @@ int FixBondGranStore::used_size(int i) const
 // exchange/restart buffers carry only the used slots: header, bonds, contacts
 int FixBondGranStore::pack_exchange(int i, double *buf)
 {
+  if (owner && owner->state_live())
+    error->one(FLERR, "Pair bond/gran: atoms migrate while the pair holds the bond state (internal error: "
+                      "no pre_exchange before this exchange)");
   const int nb = static_cast<int>(data[i][H_NB]), nc = static_cast<int>(data[i][H_NC]);
   int m = 0;
   for (int c = 0; c < H_SIZE; ++c) buf[m++] = data[i][c];
@@ -198,6 +218,7 @@ int FixBondGranStore::unpack_exchange(int nlocal, double *buf)
 
 int FixBondGranStore::pack_restart(int i, double *buf)
 {
+  sync_rows();
   const int m = pack_exchange(i, buf + 1);
   buf[0] = m + 1;
   return m + 1;
@@ -212,7 +233,11 @@ void FixBondGranStore::unpack_restart(int nlocal, int nth)
   unpack_exchange(nlocal, &extra[nlocal][m]);
 }
 
-int FixBondGranStore::size_restart(int i) { return used_size(i) + 1; }
+int FixBondGranStore::size_restart(int i)
+{
+  sync_rows();
+  return used_size(i) + 1;
+}
 int FixBondGranStore::maxsize_restart() { return rowsize + 1; }
 
 void FixBondGranStore::write_restart(FILE *fp)
@@ -239,7 +264,7 @@ double FixBondGranStore::memory_usage() { return atom->nmax * (rowsize + 4) * si
 
 PairBondGran::PairBondGran(LAMMPS *lmp)
     : Pair(lmp), ntypes_(0), bond_tol_(0.01), create_step_(-1), maxbond_(16), maxcontact_(16),
-      maxrad_(0.0), list_(NULL), store_(NULL), stamp_(0.0)
+      maxrad_(0.0), list_(NULL), store_(NULL), live_(false), built_lastcall_(-1)
 {
   single_enable = 0;
   restartinfo = 0;  // pair_style/pair_coeff are re-issued after read_restart; bonds are in the store
@@ -248,6 +273,8 @@ PairBondGran::PairBondGran(LAMMPS *lmp)
 
 PairBondGran::~PairBondGran()
 {
+  // pair styles are replaced between runs only, when the rows are current (post_run)
+  if (store_ && store_->owner == this) store_->owner = NULL;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -426,6 +453,7 @@ void PairBondGran::coeff(int narg, char **arg)
     c.contact.kn = kn;
     c.contact.kt = kt;
   }
+  BondGran::contact_prepare(c.contact);
   c.bond.mode = bmode;
   c.bond.lambda = lambda;
   c.bond.kn = knb > 0 ? knb : -1.0;
@@ -483,6 +511,11 @@ void PairBondGran::attach_store()
   }
   store_ = dynamic_cast<FixBondGranStore *>(modify->fix[ifix]);
   if (!store_) error->all(FLERR, "Pair bond/gran: fix ID bond_gran_store is taken by another fix");
+  if (store_->owner != this) {
+    if (store_->owner) store_->sync_rows();
+    store_->owner = this;
+    live_ = false;
+  }
 
 }
 
@@ -610,6 +643,7 @@ void PairBondGran::create_bonds()
         b[B_TAG] = tag[other];
         b[B_L0] = d;
         store_->data[me][H_NB] = nb + 1;
+        store_->peratom[me][0] = nb + 1;
       }
     }
   }
@@ -639,83 +673,61 @@ void PairBondGran::apply_pair(int a, int b, int i, int j, const double F[3], con
   }
 }
 
-void PairBondGran::compute(int eflag, int vflag)
+// Neighbour-list entry of the pair (i, j), or -1. Entries live under their owned atom.
+int PairBondGran::find_entry(int i, int j) const
 {
-  if (eflag || vflag)
-    ev_setup(eflag, vflag);
-  else
-    evflag = vflag_fdotr = eflag_global = vflag_global = eflag_atom = vflag_atom = 0;
-
-  const bigint step = update->ntimestep;
-  if (!store_->bonds_created &&
-      ((create_step_ == -1) || (create_step_ >= 0 && step >= create_step_)))
-    create_bonds();
-
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  double *radius = atom->radius, *rmass = atom->rmass;
-  int *type = atom->type, *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  // Incremental springs advance only in real steps: the force evaluation of a
-  // run's setup (and of each run after read_restart) must not add a v*dt again.
-  const double dt = update->setupflag ? 0.0 : update->dt;
-  stamp_ += 1.0;
+  const int ends[2][2] = {{i, j}, {j, i}};
+  for (int e = 0; e < 2; ++e) {
+    const int p = ends[e][0], q = ends[e][1];
+    if (p >= nlocal || hoff_[p] < 0) continue;
+    const int *jl = list_->firstneigh[p];
+    for (int jj = 0; jj < list_->numneigh[p]; ++jj)
+      if ((jl[jj] & NEIGHMASK) == q) return hoff_[p] + jj;
+  }
+  return -1;
+}
 
+// Per-rank state from the store rows: contact springs onto the neighbour list entries,
+// bonds into bonds_ (each once per rank, partner indices resolved once).
+void PairBondGran::build_from_store()
+{
+  int *tag = atom->tag, *type = atom->type;
+  double *radius = atom->radius, *rmass = atom->rmass;
+  const int nlocal = atom->nlocal;
   const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
-  const bool want_energy = eflag_global || eflag_atom;
-  BondGran::Kinematics k;
-  double Ta[3], Tb[3];
-  const double zero3[3] = {0.0, 0.0, 0.0};
-
-  // ---------------- contacts: every touching pair of the granular list
   const int inum = list_->inum;
   int *ilist = list_->ilist, *numneigh = list_->numneigh, **firstneigh = list_->firstneigh;
+
+  hoff_.assign(nlocal, -1);
+  int total = 0;
+  for (int ii = 0; ii < inum; ++ii) {
+    hoff_[ilist[ii]] = total;
+    total += numneigh[ilist[ii]];
+  }
+  hshear_.assign(3 * static_cast<size_t>(total), 0.0);
+  hflag_.assign(total, 0);
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
+    if (store_->data[i][H_NC] == 0.0) continue;
     for (int jj = 0; jj < numneigh[i]; ++jj) {
       const int j = firstneigh[i][jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double radsum = radius[i] + radius[j];
-      // not touching: the tangential spring is forgotten (by the stamp sweep after this
-      // loop, which drops every contact not seen in this call; no look-up here, since
-      // most listed pairs of a bonded sample are gaps and the store rows are cold)
-      if (rsq >= radsum * radsum) continue;
-      const int ki = find_contact(i, tag[j]);
-      const int kj = (j < nlocal) ? find_contact(j, tag[i]) : -1;
-      double *ci = (ki >= 0) ? store_->contact(i, ki) : add_contact(i, tag[j]);
-      double *cj = NULL;
-      if (j < nlocal) cj = (kj >= 0) ? store_->contact(j, kj) : add_contact(j, tag[i]);
-
-      // tag order: a = lower tag
-      const int a = (tag[i] < tag[j]) ? i : j, b = (a == i) ? j : i;
-      BondGran::kinematics(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a], radius[b], k);
-      const double overlap = radsum - k.d;
-      const double Reff = radius[a] * radius[b] / radsum;
-      const double meff = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
-      BondGran::ContactResult cr;
-      double shear[3] = {ci[C_SHEAR], ci[C_SHEAR + 1], ci[C_SHEAR + 2]};
-      BondGran::contact(k, overlap, Reff, meff, dt, cf(type[a], type[b]).contact, shear, cr);
-      for (int c = 0; c < 3; ++c) {
-        ci[C_SHEAR + c] = shear[c];
-        if (cj) cj[C_SHEAR + c] = shear[c];
-      }
-      ci[C_STAMP] = stamp_;
-      if (cj) cj[C_STAMP] = stamp_;
-
-      BondGran::torques(k, cr.F, zero3, Ta, Tb);
-      apply_pair(a, b, i, j, cr.F, Ta, Tb, cr.energy, dx, dy, dz);
+      const int kc = find_contact(i, tag[j]);
+      if (kc < 0) continue;
+      const int e = hoff_[i] + jj;
+      for (int c = 0; c < 3; ++c) hshear_[3 * e + c] = store_->contact(i, kc)[C_SHEAR + c];
+      hflag_[e] = HF_CONTACT;
     }
   }
-  // contacts not seen in this call (pair left the list, atom lost) are dropped
-  for (int i = 0; i < nlocal; ++i)
-    for (int kk = static_cast<int>(store_->data[i][H_NC]) - 1; kk >= 0; --kk)
-      if (store_->contact(i, kk)[C_STAMP] != stamp_) remove_contact(i, kk);
 
-  // ---------------- bonds: from each owned atom's list, partners found by tag
+  bonds_.clear();
   for (int i = 0; i < nlocal; ++i) {
-    int kk = 0;
-    while (kk < static_cast<int>(store_->data[i][H_NB])) {
-      double *bi = store_->bond(i, kk);
+    const int nb = static_cast<int>(store_->data[i][H_NB]);
+    store_->peratom[i][0] = nb;
+    store_->peratom[i][1] = store_->data[i][H_BROKEN_T];
+    store_->peratom[i][2] = store_->data[i][H_BROKEN_S];
+    for (int kk = 0; kk < nb; ++kk) {
+      const double *bi = store_->bond(i, kk);
       const int jtag = static_cast<int>(bi[B_TAG]);
       const int jm = atom->map(jtag);
       if (jm < 0) {
@@ -729,62 +741,234 @@ void PairBondGran::compute(int eflag, int vflag)
       }
       // closest image only matters with periodic axes (it walks the sametag chain)
       const int j = periodic ? domain->closest_image(i, jm) : jm;
-      // an owned pair is computed once, from its lower tag
-      if (j < nlocal && tag[i] > tag[j]) {
-        ++kk;
-        continue;
-      }
-      double *bj = NULL;
-      int kj = -1;
-      if (j < nlocal) {
-        kj = find_bond(j, tag[i]);
-        if (kj < 0) error->one(FLERR, "Pair bond/gran: bond stored on one atom only (internal error)");
-        bj = store_->bond(j, kj);
-      }
-      const int a = (tag[i] < tag[j]) ? i : j, b = (a == i) ? j : i;
-      const Coeff &co = cf(type[a], type[b]);
-      BondGran::kinematics(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a], radius[b], k);
-      BondGran::BondGeom g;
-      BondGran::bond_geometry(co.bond, radius[a], radius[b], g);
-      BondGran::BondState s;
-      s.L0 = bi[B_L0];
+      // an owned pair is kept once, from its lower tag
+      if (j < nlocal && tag[i] > tag[j]) continue;
+      if (j < nlocal && find_bond(j, tag[i]) < 0)
+        error->one(FLERR, "Pair bond/gran: bond stored on one atom only (internal error)");
+      BondRec r;
+      r.a = (tag[i] < tag[j]) ? i : j;
+      r.b = (r.a == i) ? j : i;
+      r.h = find_entry(r.a, r.b);
+      if (r.h >= 0) hflag_[r.h] |= HF_BONDED;
+      r.ci = type[r.a] * (ntypes_ + 1) + type[r.b];
+      r.s.L0 = bi[B_L0];
       for (int c = 0; c < 3; ++c) {
-        s.Fs[c] = bi[B_FS + c];
-        s.Mb[c] = bi[B_MB + c];
+        r.s.Fs[c] = bi[B_FS + c];
+        r.s.Mb[c] = bi[B_MB + c];
       }
-      s.Mt = bi[B_MT];
-      const double meff = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
-      BondGran::BondResult br;
-      BondGran::bond_update(k, g, co.bond, meff, dt, s, br, want_energy);
-
-      if (br.B >= 1.0) {
-        // broken: no force from this step on; the pair carries on as a contact
-        const int col = (br.mode == BondGran::BROKEN_TENSION) ? H_BROKEN_T : H_BROKEN_S;
-        store_->data[i][col] += 1.0;
-        if (j < nlocal) store_->data[j][col] += 1.0;
-        if (tag[i] < tag[j] && !store_->event_file.empty()) {  // recorded once, by the lower tag's owner
-          const double ev[FixBondGranStore::EV_SIZE] = {
-              static_cast<double>(step), update->atime + (step - update->atimestep) * update->dt,
-              x[a][0] + k.la * k.n[0], x[a][1] + k.la * k.n[1], x[a][2] + k.la * k.n[2],
-              static_cast<double>(br.mode), static_cast<double>(tag[a]), static_cast<double>(tag[b]), br.B};
-          store_->events.insert(store_->events.end(), ev, ev + FixBondGranStore::EV_SIZE);
-        }
-        remove_bond(i, kk);
-        if (j < nlocal) remove_bond(j, kj);
-        continue;
-      }
-      for (double *dst : {bi, bj}) {
-        if (!dst) continue;
-        for (int c = 0; c < 3; ++c) {
-          dst[B_FS + c] = s.Fs[c];
-          dst[B_MB + c] = s.Mb[c];
-        }
-        dst[B_MT] = s.Mt;
-      }
-      BondGran::torques(k, br.F, br.M, Ta, Tb);
-      apply_pair(a, b, i, j, br.F, Ta, Tb, br.energy, x[i][0] - x[j][0], x[i][1] - x[j][1],
-                 x[i][2] - x[j][2]);
-      ++kk;
+      r.s.Mt = bi[B_MT];
+      const double meff = rmass[r.a] * rmass[r.b] / (rmass[r.a] + rmass[r.b]);
+      BondGran::bond_prepare(coeffs_[r.ci].bond, radius[r.a], radius[r.b], meff, r.c);
+      bonds_.push_back(r);
     }
   }
+  live_ = true;
+  built_lastcall_ = neighbor->lastcall;
+}
+
+// Rows current again: bond state by tag into both owned rows, contact lists rewritten
+// from the neighbour-list springs. The per-rank arrays are stale afterwards.
+void PairBondGran::sync_to_store()
+{
+  if (!live_) return;
+  live_ = false;
+  int *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  for (size_t n = 0; n < bonds_.size(); ++n) {
+    const BondRec &r = bonds_[n];
+    const int ends[2] = {r.a, r.b};
+    for (int e = 0; e < 2; ++e) {
+      const int me = ends[e];
+      if (me >= nlocal) continue;
+      const int k = find_bond(me, tag[ends[1 - e]]);
+      if (k < 0) error->one(FLERR, "Pair bond/gran: bond missing from the store (internal error)");
+      double *b = store_->bond(me, k);
+      for (int c = 0; c < 3; ++c) {
+        b[B_FS + c] = r.s.Fs[c];
+        b[B_MB + c] = r.s.Mb[c];
+      }
+      b[B_MT] = r.s.Mt;
+    }
+  }
+  for (int i = 0; i < nlocal; ++i) store_->data[i][H_NC] = 0.0;
+  const int inum = list_->inum;
+  int *ilist = list_->ilist, *numneigh = list_->numneigh, **firstneigh = list_->firstneigh;
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    for (int jj = 0; jj < numneigh[i]; ++jj) {
+      const int e = hoff_[i] + jj;
+      if (!(hflag_[e] & HF_CONTACT)) continue;
+      const int j = firstneigh[i][jj] & NEIGHMASK;
+      const double *sh = &hshear_[3 * static_cast<size_t>(e)];
+      double *ci = add_contact(i, tag[j]);
+      for (int c = 0; c < 3; ++c) ci[C_SHEAR + c] = sh[c];
+      if (j < nlocal) {
+        double *cj = add_contact(j, tag[i]);
+        for (int c = 0; c < 3; ++c) cj[C_SHEAR + c] = sh[c];
+      }
+    }
+  }
+  for (int i = 0; i < nlocal; ++i) store_->peratom[i][3] = store_->data[i][H_NC];
+}
+
+// Hertz/linear contact of the tag-ordered pair (a, b) whose spring is list entry h;
+// k is the pair's kinematics, overlap > 0. Adds the force on b to F.
+void PairBondGran::contact_pair(int a, int b, int h, double dt, BondGran::Kinematics &k, double F[3],
+                                double &energy)
+{
+  double *radius = atom->radius, *rmass = atom->rmass;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const double radsum = radius[a] + radius[b];
+  const double overlap = radsum - k.d;
+  const double Reff = radius[a] * radius[b] / radsum;
+  const double meff = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
+  double *shear = &hshear_[3 * static_cast<size_t>(h)];
+  if (!(hflag_[h] & HF_CONTACT)) {
+    shear[0] = shear[1] = shear[2] = 0.0;
+    hflag_[h] |= HF_CONTACT;
+  }
+  BondGran::ContactResult cr;
+  BondGran::contact(k, overlap, Reff, meff, dt, cf(type[a], type[b]).contact, shear, cr);
+  for (int c = 0; c < 3; ++c) F[c] += cr.F[c];
+  energy += cr.energy;
+  double **peratom = store_->peratom;
+  if (a < nlocal) peratom[a][3] += 1.0;
+  if (b < nlocal) peratom[b][3] += 1.0;
+}
+
+void PairBondGran::compute(int eflag, int vflag)
+{
+  if (eflag || vflag)
+    ev_setup(eflag, vflag);
+  else
+    evflag = vflag_fdotr = eflag_global = vflag_global = eflag_atom = vflag_atom = 0;
+
+  const bigint step = update->ntimestep;
+  if (!store_->bonds_created &&
+      ((create_step_ == -1) || (create_step_ >= 0 && step >= create_step_))) {
+    sync_to_store();
+    create_bonds();
+  }
+  if (live_ && neighbor->lastcall != built_lastcall_)
+    error->one(FLERR, "Pair bond/gran: neighbour list rebuilt without pre_exchange (internal error)");
+  if (!live_) build_from_store();
+
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double *radius = atom->radius;
+  int *tag = atom->tag;
+  double **peratom = store_->peratom;
+  const int nlocal = atom->nlocal;
+  // Incremental springs advance only in real steps: the force evaluation of a
+  // run's setup (and of each run after read_restart) must not add a v*dt again.
+  const double dt = update->setupflag ? 0.0 : update->dt;
+  const bool want_energy = eflag_global || eflag_atom;
+  const double zero3[3] = {0.0, 0.0, 0.0};
+  BondGran::Kinematics k;
+  double Ta[3], Tb[3];
+
+  for (int i = 0; i < nlocal; ++i) peratom[i][3] = 0.0;
+
+  // ---------------- contacts of unbonded listed pairs (bonded ones: in the bond loop)
+  const int inum = list_->inum;
+  int *ilist = list_->ilist, *numneigh = list_->numneigh, **firstneigh = list_->firstneigh;
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    unsigned char *fl = &hflag_[hoff_[i]];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], ri = radius[i];
+    for (int jj = 0; jj < jnum; ++jj) {
+      if (fl[jj] & HF_BONDED) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double radsum = ri + radius[j];
+      if (rsq >= radsum * radsum) {  // not touching: the tangential spring is forgotten
+        if (fl[jj]) fl[jj] = 0;
+        continue;
+      }
+      const int a = (tag[i] < tag[j]) ? i : j, b = (a == i) ? j : i;
+      BondGran::kinematics(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a], radius[b], k);
+      double F[3] = {0.0, 0.0, 0.0}, energy = 0.0;
+      contact_pair(a, b, hoff_[i] + jj, dt, k, F, energy);
+      BondGran::torques(k, F, zero3, Ta, Tb);
+      apply_pair(a, b, i, j, F, Ta, Tb, energy, dx, dy, dz);
+    }
+  }
+
+  // ---------------- bonds (with the contact of a touching bonded pair)
+  broken_.clear();
+  const int nbonds = static_cast<int>(bonds_.size());
+  for (int n = 0; n < nbonds; ++n) {
+    BondRec &r = bonds_[n];
+    const int a = r.a, b = r.b;
+    BondGran::kinematics(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a], radius[b], k);
+    double F[3] = {0.0, 0.0, 0.0}, energy = 0.0;
+    if (r.h >= 0) {
+      if (k.d < radius[a] + radius[b])
+        contact_pair(a, b, r.h, dt, k, F, energy);
+      else if (hflag_[r.h] & HF_CONTACT)
+        hflag_[r.h] &= ~HF_CONTACT;
+    }
+    const Coeff &co = coeffs_[r.ci];
+    BondGran::BondResult br;
+    BondGran::bond_step(k, r.c, co.bond, dt, r.s, br, want_energy);
+    const double *M = zero3;
+    if (br.B >= 1.0) {
+      // broken: no bond force from this step on; the pair carries on as a contact
+      broken_.push_back(std::make_pair(n, br.mode));
+      if (a < nlocal && !store_->event_file.empty()) {  // recorded once, by the lower tag's owner
+        const double ev[FixBondGranStore::EV_SIZE] = {
+            static_cast<double>(step), update->atime + (step - update->atimestep) * update->dt,
+            x[a][0] + k.la * k.n[0], x[a][1] + k.la * k.n[1], x[a][2] + k.la * k.n[2],
+            static_cast<double>(br.mode), static_cast<double>(tag[a]), static_cast<double>(tag[b]), br.B};
+        store_->events.insert(store_->events.end(), ev, ev + FixBondGranStore::EV_SIZE);
+      }
+    } else {
+      for (int c = 0; c < 3; ++c) F[c] += br.F[c];
+      M = br.M;
+      energy += br.energy;
+    }
+    BondGran::torques(k, F, M, Ta, Tb);
+    apply_pair(a, b, a, b, F, Ta, Tb, energy, x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]);
+  }
+  for (int i = 0; i < nlocal; ++i)
+    if (peratom[i][3] > store_->maxcontact) {
+      char msg[200];
+      snprintf(msg, sizeof(msg), "Pair bond/gran: atom %d has more than maxcontact = %d contacts; raise maxcontact",
+               tag[i], store_->maxcontact);
+      error->one(FLERR, msg);
+    }
+  if (!broken_.empty()) remove_broken();
+}
+
+// Broken bonds (marked in compute): counted, dropped from the owned rows and from bonds_.
+void PairBondGran::remove_broken()
+{
+  int *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  for (size_t q = 0; q < broken_.size(); ++q) {
+    BondRec &r = bonds_[broken_[q].first];
+    const int mode = broken_[q].second;
+    const int col = (mode == BondGran::BROKEN_TENSION) ? H_BROKEN_T : H_BROKEN_S;
+    const int pcol = (mode == BondGran::BROKEN_TENSION) ? 1 : 2;
+    const int ends[2] = {r.a, r.b};
+    for (int e = 0; e < 2; ++e) {
+      const int me = ends[e];
+      if (me >= nlocal) continue;
+      store_->data[me][col] += 1.0;
+      store_->peratom[me][pcol] = store_->data[me][col];
+      const int k = find_bond(me, tag[ends[1 - e]]);
+      if (k < 0) error->one(FLERR, "Pair bond/gran: bond missing from the store (internal error)");
+      remove_bond(me, k);
+      store_->peratom[me][0] = store_->data[me][H_NB];
+    }
+    if (r.h >= 0) hflag_[r.h] &= ~HF_BONDED;
+    r.a = -1;
+  }
+  size_t w = 0;
+  for (size_t n = 0; n < bonds_.size(); ++n)
+    if (bonds_[n].a >= 0) bonds_[w++] = bonds_[n];
+  bonds_.resize(w);
 }

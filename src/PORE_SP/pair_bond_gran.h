@@ -27,6 +27,7 @@ FixStyle(bond/gran/store,FixBondGranStore)
 
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bond_gran_kernel.h"
@@ -50,6 +51,10 @@ class FixBondGranStore : public Fix {
   ~FixBondGranStore();
   int setmask();
   void init();
+  void setup_pre_exchange();
+  void pre_exchange();
+  void min_setup_pre_exchange();
+  void min_pre_exchange();
   void end_of_step();
   void post_run();
   double compute_vector(int);
@@ -66,6 +71,11 @@ class FixBondGranStore : public Fix {
   void write_restart(FILE *);
   void restart(char *);
   double memory_usage();
+
+  // the pair that holds the current state in its per-rank arrays between two
+  // reneighbourings (NULL: the rows below are up to date)
+  class PairBondGran *owner;
+  void sync_rows();  // rows up to date again (owner's state written back)
 
   // storage access for the pair
   int maxbond, maxcontact, rowsize;
@@ -102,6 +112,12 @@ class PairBondGran : public Pair {
   double init_one(int, int);
   void init_list(int, class NeighList *);
 
+  // Write the per-rank state (bonds_, contact history) back into the store rows and
+  // mark it stale, so the next compute rebuilds it from the rows. Called by the store
+  // before atoms migrate (pre_exchange), before restart packing, and after each run.
+  void sync_to_store();
+  bool state_live() const { return live_; }
+
  private:
   struct Coeff {
     BondGran::ContactParams contact;
@@ -122,7 +138,32 @@ class PairBondGran : public Pair {
 
   class NeighList *list_;
   FixBondGranStore *store_;
-  double stamp_;          // counts compute() calls: marks contacts seen this call
+
+  // Per-rank working state, rebuilt from the store rows after each reneighbouring
+  // (local indices are fixed in between) and written back before atoms move.
+  // Each bond once per rank: from the lower tag when both atoms are owned, from the
+  // owned atom when the partner is a ghost (the partner's rank computes it as well,
+  // with the same tag-ordered arithmetic).
+  struct BondRec {
+    int a, b;   // local indices, tag[a] < tag[b]
+    int h;      // neighbour-list entry of the pair (contact history), -1: not listed
+    int ci;     // coeffs_ index of the type pair
+    BondGran::BondState s;
+    BondGran::BondConst c;  // derived from radii, masses and the pair_coeff
+  };
+  std::vector<BondRec> bonds_;
+  // contact history aligned with the granular neighbour list: entry hoff_[i] + jj
+  std::vector<int> hoff_;
+  std::vector<double> hshear_;         // 3 per entry: tangential spring (on b, tag frame)
+  std::vector<unsigned char> hflag_;   // HF_CONTACT: spring live; HF_BONDED: done in the bond loop
+  enum { HF_CONTACT = 1, HF_BONDED = 2 };
+  bool live_;                 // bonds_/hshear_ hold the state (rows are stale)
+  bigint built_lastcall_;     // neighbor->lastcall when they were built
+  std::vector<std::pair<int, int> > broken_;  // (bonds_ index, break mode) of this compute
+
+  void build_from_store();
+  void remove_broken();
+  void contact_pair(int a, int b, int h, double dt, BondGran::Kinematics &k, double F[3], double &energy);
 
   void allocate();
   void create_bonds();
@@ -130,6 +171,7 @@ class PairBondGran : public Pair {
   int find_bond(int i, double tag);
   int find_contact(int i, double tag);
   double *add_contact(int i, double tag);
+  int find_entry(int i, int j) const;
   void apply_pair(int a, int b, int i, int j, const double F[3], const double Ta[3], const double Tb[3],
                   double energy, double dx, double dy, double dz);
   void remove_bond(int i, int k);
