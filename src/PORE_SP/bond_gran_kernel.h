@@ -16,11 +16,19 @@
 
 #include <cmath>
 
+// The per-pair kernels are small and called once per pair per step: inline them
+// always (GCC otherwise keeps bond_step and kinematics as calls at -O2).
+#if defined(__GNUC__)
+#define BG_INLINE inline __attribute__((always_inline))
+#else
+#define BG_INLINE inline
+#endif
+
 namespace BondGran {
 
 // ---------------------------------------------------------------- small vector algebra
-inline double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline void cross3(const double *a, const double *b, double *c)
+BG_INLINE double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+BG_INLINE void cross3(const double *a, const double *b, double *c)
 {
   c[0] = a[1] * b[2] - a[2] * b[1];
   c[1] = a[2] * b[0] - a[0] * b[2];
@@ -31,15 +39,25 @@ inline double norm3(const double *a) { return std::sqrt(dot3(a, a)); }
 // Keep a stored tangential vector in the current tangent plane: drop its normal
 // component and restore its length (the frame rotated, the spring did not stretch).
 // Same first-order rotation LIGGGHTS and LAMMPS use for the shear history.
-inline void rotate_into_plane(double *s, const double *n)
+BG_INLINE void rotate_into_plane(double *s, const double *n)
 {
   const double m0sq = dot3(s, s);
   if (m0sq == 0.0) return;
   const double sn = dot3(s, n);
+  if (sn == 0.0) return;
   for (int k = 0; k < 3; ++k) s[k] -= sn * n[k];
   const double m1sq = dot3(s, s);
   if (m1sq > 0.0) {
-    const double scale = std::sqrt(m0sq / m1sq);  // |s| before / after
+    // scale = |s| before / after = sqrt(1 + y), y = sn^2 / m1sq; for the small turns of
+    // one step (y <= 1e-6) the series to y^2 is exact to double precision (error < y^3/16)
+    const double sn2 = sn * sn;
+    double scale;
+    if (sn2 <= 1e-6 * m1sq) {
+      const double y = sn2 / m1sq;
+      scale = 1.0 + y * (0.5 - 0.125 * y);
+    } else {
+      scale = std::sqrt(m0sq / m1sq);
+    }
     for (int k = 0; k < 3; ++k) s[k] *= scale;
   }
 }
@@ -57,7 +75,7 @@ struct Kinematics {
   double ws[3];     // relative rotation rate perpendicular to n (bending rate)
 };
 
-inline void kinematics(const double *xa, const double *xb, const double *va, const double *vb,
+BG_INLINE void kinematics(const double *xa, const double *xb, const double *va, const double *vb,
                        const double *wa, const double *wb, double ra, double rb, Kinematics &k)
 {
   double r[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
@@ -85,7 +103,7 @@ inline void kinematics(const double *xa, const double *xb, const double *va, con
 // Force F_b and torques on a and b from a force acting at the contact point plus a
 // pure couple M_b on b (-M_b on a). Angular momentum is conserved exactly:
 // (x_b - x_a) x F_b + (la + lb)(-n) x F_b = 0 because la + lb = d.
-inline void torques(const Kinematics &k, const double *Fb, const double *Mb, double *Ta, double *Tb)
+BG_INLINE void torques(const Kinematics &k, const double *Fb, const double *Mb, double *Ta, double *Tb)
 {
   double arm_a[3], arm_b[3], Fa[3];
   for (int c = 0; c < 3; ++c) {
@@ -148,7 +166,7 @@ struct ContactResult {
 // tangential spring displacement of b, updated in place. Damping: normal and
 // tangential dashpots of Tsuji type, 2 sqrt(5/6) |beta| sqrt(S m*) for Hertz,
 // 2 |beta| sqrt(k m*) for linear springs; e = 1 gives none.
-inline void contact(const Kinematics &k, double overlap, double Reff, double meff, double dt,
+BG_INLINE void contact(const Kinematics &k, double overlap, double Reff, double meff, double dt,
                     const ContactParams &p, double *shear, ContactResult &out)
 {
   double kn, kt, gn, gt, fel;
@@ -242,7 +260,7 @@ struct BondResult {
   double tau;       // largest shear stress [Pa] (PC04 eq. 5)
   double strength_s;// shear strength c - sigma_bar tan(phi) with sigma_bar tension positive
   double B;         // breaking measure max(sigma/sigma_t, tau/strength_s); break at B >= 1
-  int mode;         // the mode that B came from (BROKEN_TENSION or BROKEN_SHEAR)
+  int mode;         // the mode that B came from (BROKEN_TENSION or BROKEN_SHEAR; INTACT: not evaluated)
   double energy;    // elastic energy stored in the bond
 };
 
@@ -279,8 +297,10 @@ inline void bond_prepare(const BondParams &p, double ra, double rb, double meff,
 // total stretch (equal to the increments for a straight bond, and free of drift),
 // shear force, twisting and bending moments are incremental in the rotating frame.
 // energy = false skips the elastic energy (out.energy = 0): only needed for compute pe.
-inline void bond_step(const Kinematics &k, const BondConst &c, const BondParams &p, double dt,
-                      BondState &s, BondResult &out, bool energy = true)
+// exact = false: sigma, tau and B are evaluated only for a bond that may break; for
+// the others out.B = 0 (B < 1 for certain), out.sigma = out.tau = 0, out.mode = INTACT.
+BG_INLINE void bond_step(const Kinematics &k, const BondConst &c, const BondParams &p, double dt,
+                         BondState &s, BondResult &out, bool energy = true, bool exact = true)
 {
   const double stretch = k.d - s.L0;     // > 0 in tension
   const double fn_el = -c.knA * stretch;  // along n, on b
@@ -303,15 +323,38 @@ inline void bond_step(const Kinematics &k, const BondConst &c, const BondParams 
     out.M[q] = s.Mt * k.n[q] + s.Mb[q];
   }
 
-  // PC04 eq. 5: sigma_max = -Fn/A + |Mb| R / I, tau_max = |Fs|/A + |Mt| R / J
   const double Fs_sq = dot3(s.Fs, s.Fs);
   const double Mb_sq = dot3(s.Mb, s.Mb);
+  out.energy = energy ? 0.5 * fn_el * fn_el / c.knA + 0.5 * Fs_sq / c.ksA + 0.5 * s.Mt * s.Mt / c.ksJ +
+                            0.5 * Mb_sq / c.knI
+                      : 0.0;
+
+  // PC04 eq. 5: sigma_max = -Fn/A + |Mb| R / I, tau_max = |Fs|/A + |Mt| R / J
+  const double sigma_bar = -fn_el * c.invA;  // mean normal stress, tension > 0
+  out.strength_s = p.coh - sigma_bar * p.tanphi;
+  if (!exact) {
+    // Most bonds are far from breaking: decide that without square roots or divisions
+    // (squared comparisons, with a relative margin of 1e-9 for rounding); only a bond
+    // that may reach B >= 1 gets the exact measure below.
+    const double m = 1.0 - 1e-9;
+    const double ts = m * p.sigma_t - sigma_bar;  // |Mb| R/I must reach this in tension
+    const bool tension = ts <= 0.0 || Mb_sq * c.R_I * c.R_I >= ts * ts;
+    bool shear = out.strength_s <= 0.0;
+    if (!shear) {
+      const double tt = m * out.strength_s - std::fabs(s.Mt) * (0.5 * c.R_I);  // |Fs|/A must reach this
+      shear = tt <= 0.0 || Fs_sq * c.invA * c.invA >= tt * tt;
+    }
+    if (!tension && !shear) {
+      out.sigma = out.tau = 0.0;  // not evaluated
+      out.B = 0.0;
+      out.mode = INTACT;
+      return;
+    }
+  }
   const double Fs_mag = std::sqrt(Fs_sq);
   const double Mb_mag = std::sqrt(Mb_sq);
-  const double sigma_bar = -fn_el * c.invA;  // mean normal stress, tension > 0
   out.sigma = sigma_bar + Mb_mag * c.R_I;
   out.tau = Fs_mag * c.invA + std::fabs(s.Mt) * (0.5 * c.R_I);
-  out.strength_s = p.coh - sigma_bar * p.tanphi;
   const double Bt = out.sigma / p.sigma_t;
   double Bs;
   if (out.strength_s > 0.0)
@@ -325,12 +368,6 @@ inline void bond_step(const Kinematics &k, const BondConst &c, const BondParams 
     out.B = Bs;
     out.mode = BROKEN_SHEAR;
   }
-  if (!energy) {
-    out.energy = 0.0;
-    return;
-  }
-  out.energy = 0.5 * fn_el * fn_el / c.knA + 0.5 * Fs_sq / c.ksA + 0.5 * s.Mt * s.Mt / c.ksJ +
-               0.5 * Mb_sq / c.knI;
 }
 
 // One bond step from the raw parameters (constants derived on the spot).

@@ -913,7 +913,7 @@ void PairBondGran::compute(int eflag, int vflag)
     }
     const Coeff &co = coeffs_[r.ci];
     BondGran::BondResult br;
-    BondGran::bond_step(k, r.c, co.bond, dt, r.s, br, want_energy);
+    BondGran::bond_step(k, r.c, co.bond, dt, r.s, br, want_energy, false);
     const double *M = zero3;
     if (br.B >= 1.0) {
       // broken: no bond force from this step on; the pair carries on as a contact
