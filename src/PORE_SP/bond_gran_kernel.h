@@ -75,14 +75,15 @@ struct Kinematics {
   double ws[3];     // relative rotation rate perpendicular to n (bending rate)
 };
 
-BG_INLINE void kinematics(const double *xa, const double *xb, const double *va, const double *vb,
-                       const double *wa, const double *wb, double ra, double rb, Kinematics &k)
+// fa = ra / (ra + rb): the share of d on a's side (constant for a pair of grains)
+BG_INLINE void kinematics_f(const double *xa, const double *xb, const double *va, const double *vb,
+                            const double *wa, const double *wb, double fa, Kinematics &k)
 {
   double r[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
   k.d = norm3(r);
   const double inv_d = 1.0 / k.d;
   for (int c = 0; c < 3; ++c) k.n[c] = r[c] * inv_d;
-  k.la = k.d * ra / (ra + rb);
+  k.la = k.d * fa;
   k.lb = k.d - k.la;
   double ca[3], cb[3], arm_a[3], arm_b[3];
   for (int c = 0; c < 3; ++c) {
@@ -98,6 +99,12 @@ BG_INLINE void kinematics(const double *xa, const double *xb, const double *va, 
   double wrel[3] = {wb[0] - wa[0], wb[1] - wa[1], wb[2] - wa[2]};
   k.wn = dot3(wrel, k.n);
   for (int c = 0; c < 3; ++c) k.ws[c] = wrel[c] - k.wn * k.n[c];
+}
+
+BG_INLINE void kinematics(const double *xa, const double *xb, const double *va, const double *vb,
+                          const double *wa, const double *wb, double ra, double rb, Kinematics &k)
+{
+  kinematics_f(xa, xb, va, vb, wa, wb, ra / (ra + rb), k);
 }
 
 // Force F_b and torques on a and b from a force acting at the contact point plus a

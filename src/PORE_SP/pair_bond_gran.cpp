@@ -757,8 +757,10 @@ void PairBondGran::build_from_store()
         r.s.Mb[c] = bi[B_MB + c];
       }
       r.s.Mt = bi[B_MT];
-      const double meff = rmass[r.a] * rmass[r.b] / (rmass[r.a] + rmass[r.b]);
-      BondGran::bond_prepare(coeffs_[r.ci].bond, radius[r.a], radius[r.b], meff, r.c);
+      r.meff = rmass[r.a] * rmass[r.b] / (rmass[r.a] + rmass[r.b]);
+      r.fa = radius[r.a] / (radius[r.a] + radius[r.b]);
+      r.Reff = radius[r.a] * radius[r.b] / (radius[r.a] + radius[r.b]);
+      BondGran::bond_prepare(coeffs_[r.ci].bond, radius[r.a], radius[r.b], r.meff, r.c);
       bonds_.push_back(r);
     }
   }
@@ -813,16 +815,13 @@ void PairBondGran::sync_to_store()
 
 // Hertz/linear contact of the tag-ordered pair (a, b) whose spring is list entry h;
 // k is the pair's kinematics, overlap > 0. Adds the force on b to F.
-void PairBondGran::contact_pair(int a, int b, int h, double dt, BondGran::Kinematics &k, double F[3],
-                                double &energy)
+void PairBondGran::contact_pair(int a, int b, int h, double Reff, double meff, double dt,
+                                const BondGran::Kinematics &k, double F[3], double &energy)
 {
-  double *radius = atom->radius, *rmass = atom->rmass;
+  double *radius = atom->radius;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
-  const double radsum = radius[a] + radius[b];
-  const double overlap = radsum - k.d;
-  const double Reff = radius[a] * radius[b] / radsum;
-  const double meff = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
+  const double overlap = radius[a] + radius[b] - k.d;
   double *shear = &hshear_[3 * static_cast<size_t>(h)];
   if (!(hflag_[h] & HF_CONTACT)) {
     shear[0] = shear[1] = shear[2] = 0.0;
@@ -855,7 +854,7 @@ void PairBondGran::compute(int eflag, int vflag)
   if (!live_) build_from_store();
 
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  double *radius = atom->radius;
+  double *radius = atom->radius, *rmass = atom->rmass;
   int *tag = atom->tag;
   double **peratom = store_->peratom;
   const int nlocal = atom->nlocal;
@@ -891,7 +890,9 @@ void PairBondGran::compute(int eflag, int vflag)
       const int a = (tag[i] < tag[j]) ? i : j, b = (a == i) ? j : i;
       BondGran::kinematics(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a], radius[b], k);
       double F[3] = {0.0, 0.0, 0.0}, energy = 0.0;
-      contact_pair(a, b, hoff_[i] + jj, dt, k, F, energy);
+      const double Reff = radius[a] * radius[b] / radsum;
+      const double meff = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
+      contact_pair(a, b, hoff_[i] + jj, Reff, meff, dt, k, F, energy);
       BondGran::torques(k, F, zero3, Ta, Tb);
       apply_pair(a, b, i, j, F, Ta, Tb, energy, dx, dy, dz);
     }
@@ -903,11 +904,11 @@ void PairBondGran::compute(int eflag, int vflag)
   for (int n = 0; n < nbonds; ++n) {
     BondRec &r = bonds_[n];
     const int a = r.a, b = r.b;
-    BondGran::kinematics(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a], radius[b], k);
+    BondGran::kinematics_f(x[a], x[b], v[a], v[b], omega[a], omega[b], r.fa, k);
     double F[3] = {0.0, 0.0, 0.0}, energy = 0.0;
     if (r.h >= 0) {
       if (k.d < radius[a] + radius[b])
-        contact_pair(a, b, r.h, dt, k, F, energy);
+        contact_pair(a, b, r.h, r.Reff, r.meff, dt, k, F, energy);
       else if (hflag_[r.h] & HF_CONTACT)
         hflag_[r.h] &= ~HF_CONTACT;
     }

@@ -148,6 +148,7 @@ class PairBondGran : public Pair {
     int a, b;   // local indices, tag[a] < tag[b]
     int h;      // neighbour-list entry of the pair (contact history), -1: not listed
     int ci;     // coeffs_ index of the type pair
+    double fa, Reff, meff;  // ra/(ra+rb), ra rb/(ra+rb), ma mb/(ma+mb)
     BondGran::BondState s;
     BondGran::BondConst c;  // derived from radii, masses and the pair_coeff
   };
@@ -163,7 +164,8 @@ class PairBondGran : public Pair {
 
   void build_from_store();
   void remove_broken();
-  void contact_pair(int a, int b, int h, double dt, BondGran::Kinematics &k, double F[3], double &energy);
+  void contact_pair(int a, int b, int h, double Reff, double meff, double dt, const BondGran::Kinematics &k,
+                    double F[3], double &energy);
 
   void allocate();
   void create_bonds();
