@@ -85,15 +85,11 @@ BG_INLINE void kinematics_f(const double *xa, const double *xb, const double *va
   for (int c = 0; c < 3; ++c) k.n[c] = r[c] * inv_d;
   k.la = k.d * fa;
   k.lb = k.d - k.la;
-  double ca[3], cb[3], arm_a[3], arm_b[3];
-  for (int c = 0; c < 3; ++c) {
-    arm_a[c] = k.la * k.n[c];
-    arm_b[c] = -k.lb * k.n[c];
-  }
-  cross3(wa, arm_a, ca);
-  cross3(wb, arm_b, cb);
-  double vrel[3];
-  for (int c = 0; c < 3; ++c) vrel[c] = (vb[c] + cb[c]) - (va[c] + ca[c]);
+  // vrel = (vb + wb x (-lb n)) - (va + wa x (la n)) = (vb - va) - (la wa + lb wb) x n
+  double wl[3], wxn[3], vrel[3];
+  for (int c = 0; c < 3; ++c) wl[c] = k.la * wa[c] + k.lb * wb[c];
+  cross3(wl, k.n, wxn);
+  for (int c = 0; c < 3; ++c) vrel[c] = (vb[c] - va[c]) - wxn[c];
   k.vn = dot3(vrel, k.n);
   for (int c = 0; c < 3; ++c) k.vt[c] = vrel[c] - k.vn * k.n[c];
   double wrel[3] = {wb[0] - wa[0], wb[1] - wa[1], wb[2] - wa[2]};
@@ -112,17 +108,12 @@ BG_INLINE void kinematics(const double *xa, const double *xb, const double *va, 
 // (x_b - x_a) x F_b + (la + lb)(-n) x F_b = 0 because la + lb = d.
 BG_INLINE void torques(const Kinematics &k, const double *Fb, const double *Mb, double *Ta, double *Tb)
 {
-  double arm_a[3], arm_b[3], Fa[3];
+  // T_a = (la n) x (-F_b) - M_b,  T_b = (-lb n) x F_b + M_b
+  double nF[3];
+  cross3(k.n, Fb, nF);
   for (int c = 0; c < 3; ++c) {
-    arm_a[c] = k.la * k.n[c];
-    arm_b[c] = -k.lb * k.n[c];
-    Fa[c] = -Fb[c];
-  }
-  cross3(arm_a, Fa, Ta);
-  cross3(arm_b, Fb, Tb);
-  for (int c = 0; c < 3; ++c) {
-    Ta[c] -= Mb[c];
-    Tb[c] += Mb[c];
+    Ta[c] = -k.la * nF[c] - Mb[c];
+    Tb[c] = -k.lb * nF[c] + Mb[c];
   }
 }
 
