@@ -126,6 +126,7 @@ struct ContactParams {
   double kn, kt;        // linear: spring constants [N/m]
   double beta;          // damping from restitution: ln e / sqrt(ln^2 e + pi^2) (<= 0)
   double mu;            // Coulomb friction coefficient
+  double mu_r;          // rolling resistance coefficient (0: none), unbonded contacts only
   // derived by contact_prepare(): dashpot gamma = cgn sqrt(a m*) (Hertz, a = contact
   // radius) or cgn sqrt(m*) (linear); the same with cgt for the tangential one
   double cgn, cgt;
@@ -157,6 +158,7 @@ inline double beta_from_restitution(double e)
 
 struct ContactResult {
   double F[3];    // force on b
+  double fn;      // normal force (>= 0)
   double energy;  // elastic energy (normal + tangential spring)
 };
 
@@ -208,6 +210,21 @@ BG_INLINE void contact(const Kinematics &k, double overlap, double Reff, double 
   const double s2 = dot3(shear, shear);
   out.energy += 0.5 * kt * s2;
   for (int c = 0; c < 3; ++c) out.F[c] = fn * k.n[c] + ft[c];
+  out.fn = fn;
+}
+
+// Constant-torque rolling resistance: a couple of magnitude mu_r R* F_n against the
+// relative rolling rate ws (rotation of b relative to a perpendicular to n), on b
+// (-Mb on a); none while ws = 0. Dissipative only (no spring, no stored energy).
+BG_INLINE void rolling_torque(const Kinematics &k, double mu_r, double Reff, double fn, double *Mb)
+{
+  const double wsq = dot3(k.ws, k.ws);
+  if (wsq == 0.0 || fn <= 0.0) {
+    Mb[0] = Mb[1] = Mb[2] = 0.0;
+    return;
+  }
+  const double s = -mu_r * Reff * fn / std::sqrt(wsq);
+  for (int c = 0; c < 3; ++c) Mb[c] = s * k.ws[c];
 }
 
 // ---------------------------------------------------------------- parallel bond

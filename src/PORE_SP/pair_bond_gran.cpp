@@ -351,7 +351,8 @@ void PairBondGran::settings(int narg, char **arg)
 }
 
 /* pair_coeff I J keyword value ...
-   contact: model hertz|linear (hertz), E [Pa], nu, kn [N/m], kt [N/m] (linear), e, mu
+   contact: model hertz|linear (hertz), E [Pa], nu, kn [N/m], kt [N/m] (linear), e, mu,
+            mu_r (0: no rolling resistance; unbonded contacts)
    bond:    bond parallel|brittle|none (parallel), lambda (1), kn_b [Pa/m] | Eb [Pa],
             ks_b [Pa/m] | kratio, sigma_t [Pa], coh [Pa], phi [deg], damp_b (0) */
 void PairBondGran::coeff(int narg, char **arg)
@@ -365,7 +366,7 @@ void PairBondGran::coeff(int narg, char **arg)
 
   const double UNSET = -1.0;
   int model = BondGran::HERTZ, bmode = BondGran::BOND_PARALLEL;
-  double E = UNSET, nu = UNSET, kn = UNSET, kt = UNSET, e = UNSET, mu = UNSET;
+  double E = UNSET, nu = UNSET, kn = UNSET, kt = UNSET, e = UNSET, mu = UNSET, mu_r = 0.0;
   double lambda = 1.0, knb = UNSET, Eb = UNSET, ksb = UNSET, kratio = UNSET, st = UNSET, coh = UNSET,
          phi = UNSET, damp = 0.0;
   struct Num { const char *kw; double *dst; double lo; bool open_lo; };
@@ -373,7 +374,8 @@ void PairBondGran::coeff(int narg, char **arg)
                       {"kt", &kt, 0, false},     {"e", &e, 0, true},          {"mu", &mu, 0, false},
                       {"lambda", &lambda, 0, true}, {"kn_b", &knb, 0, true},  {"Eb", &Eb, 0, true},
                       {"ks_b", &ksb, 0, true},   {"kratio", &kratio, 0, true}, {"sigma_t", &st, 0, true},
-                      {"coh", &coh, 0, true},    {"phi", &phi, 0, false},     {"damp_b", &damp, 0, false}};
+                      {"coh", &coh, 0, true},    {"phi", &phi, 0, false},     {"damp_b", &damp, 0, false},
+                      {"mu_r", &mu_r, 0, false}};
   for (int iarg = 2; iarg < narg; iarg += 2) {
     const char *kw = arg[iarg];
     if (iarg + 1 >= narg) {
@@ -437,6 +439,7 @@ void PairBondGran::coeff(int narg, char **arg)
   c.contact.model = model;
   c.contact.beta = BondGran::beta_from_restitution(e);
   c.contact.mu = mu;
+  c.contact.mu_r = mu_r;
   c.contact.Ystar = c.contact.Gstar = c.contact.kn = c.contact.kt = 0.0;
   if (model == BondGran::HERTZ) {
     need(E, "E", "");
@@ -814,8 +817,8 @@ void PairBondGran::sync_to_store()
 }
 
 // Hertz/linear contact of the tag-ordered pair (a, b) whose spring is list entry h;
-// k is the pair's kinematics, overlap > 0. Adds the force on b to F.
-void PairBondGran::contact_pair(int a, int b, int h, double Reff, double meff, double dt,
+// k is the pair's kinematics, overlap > 0. Adds the force on b to F; returns F_n.
+double PairBondGran::contact_pair(int a, int b, int h, double Reff, double meff, double dt,
                                 const BondGran::Kinematics &k, double F[3], double &energy)
 {
   double *radius = atom->radius;
@@ -834,6 +837,7 @@ void PairBondGran::contact_pair(int a, int b, int h, double Reff, double meff, d
   double **peratom = store_->peratom;
   if (a < nlocal) peratom[a][3] += 1.0;
   if (b < nlocal) peratom[b][3] += 1.0;
+  return cr.fn;
 }
 
 void PairBondGran::compute(int eflag, int vflag)
@@ -855,7 +859,7 @@ void PairBondGran::compute(int eflag, int vflag)
 
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double *radius = atom->radius, *rmass = atom->rmass;
-  int *tag = atom->tag;
+  int *tag = atom->tag, *type = atom->type;
   double **peratom = store_->peratom;
   const int nlocal = atom->nlocal;
   // Incremental springs advance only in real steps: the force evaluation of a
@@ -892,8 +896,11 @@ void PairBondGran::compute(int eflag, int vflag)
       double F[3] = {0.0, 0.0, 0.0}, energy = 0.0;
       const double Reff = radius[a] * radius[b] / radsum;
       const double meff = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
-      contact_pair(a, b, hoff_[i] + jj, Reff, meff, dt, k, F, energy);
-      BondGran::torques(k, F, zero3, Ta, Tb);
+      const double fn = contact_pair(a, b, hoff_[i] + jj, Reff, meff, dt, k, F, energy);
+      const BondGran::ContactParams &cp = cf(type[a], type[b]).contact;
+      double Mr[3] = {0.0, 0.0, 0.0};
+      if (cp.mu_r > 0.0) BondGran::rolling_torque(k, cp.mu_r, Reff, fn, Mr);
+      BondGran::torques(k, F, Mr, Ta, Tb);
       apply_pair(a, b, i, j, F, Ta, Tb, energy, dx, dy, dz);
     }
   }

@@ -7,6 +7,11 @@
    "bond_gran_store"), a fixed-size list per atom of bonds (partner tag + bond
    state) and of contacts (partner tag + shear spring). Each pair is stored on
    both atoms in the tag-ordered frame, packed on exchange and in restart files.
+   Between two reneighbourings the pair works on a per-rank copy (bonds_: each bond
+   once per rank with its partner indices and constants; contact springs next to the
+   neighbour-list entries), rebuilt from the store after each neighbour build and
+   written back before atoms migrate (the store's pre_exchange), before restart
+   packing and after each run.
    Not LIGGGHTS' fix contact/history: that one keeps a pair only while it is in the
    granular neighbour list, so a bond opened in tension beyond the skin would be
    lost silently; bond partners here are found through atom->map(tag) instead.
@@ -164,7 +169,7 @@ class PairBondGran : public Pair {
 
   void build_from_store();
   void remove_broken();
-  void contact_pair(int a, int b, int h, double Reff, double meff, double dt, const BondGran::Kinematics &k,
+  double contact_pair(int a, int b, int h, double Reff, double meff, double dt, const BondGran::Kinematics &k,
                     double F[3], double &energy);
 
   void allocate();

@@ -59,3 +59,9 @@ set_tests_properties(bondgran_E_scaling PROPERTIES DEPENDS "bondgran_E_base;bond
 poresp_deck_test(NAME bondgran_triaxial_conf DECK ../../examples/triaxial/triaxial.in NP 2
                  CHECK check_triaxial.py FILES ucs.data ucs_spec.in
                  VARS data=ucs.data spec=ucs_spec.in sig3=5e6 nconf=2000 nsteps=3000 TIMEOUT 300)
+
+# rolling resistance (pair_coeff mu_r) of an unbonded contact: couple mu_r R* F_n, and none by default
+poresp_deck_test(NAME bondgran_rolling DECK rolling.in NP 1 CHECK check_rolling.py FILES rolling.in
+                 VARS mu_r=0.1 CHECK_ARGS 0.1 TIMEOUT 120)
+poresp_deck_test(NAME bondgran_rolling_off DECK rolling.in NP 1 CHECK check_rolling.py FILES rolling.in
+                 VARS mu_r=0 CHECK_ARGS 0 TIMEOUT 120)
