@@ -16,11 +16,19 @@
 
 #include <cmath>
 
+// The per-pair kernels are small and called once per pair per step: inline them
+// always (GCC otherwise keeps bond_step and kinematics as calls at -O2).
+#if defined(__GNUC__)
+#define BG_INLINE inline __attribute__((always_inline))
+#else
+#define BG_INLINE inline
+#endif
+
 namespace BondGran {
 
 // ---------------------------------------------------------------- small vector algebra
-inline double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline void cross3(const double *a, const double *b, double *c)
+BG_INLINE double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+BG_INLINE void cross3(const double *a, const double *b, double *c)
 {
   c[0] = a[1] * b[2] - a[2] * b[1];
   c[1] = a[2] * b[0] - a[0] * b[2];
@@ -31,15 +39,25 @@ inline double norm3(const double *a) { return std::sqrt(dot3(a, a)); }
 // Keep a stored tangential vector in the current tangent plane: drop its normal
 // component and restore its length (the frame rotated, the spring did not stretch).
 // Same first-order rotation LIGGGHTS and LAMMPS use for the shear history.
-inline void rotate_into_plane(double *s, const double *n)
+BG_INLINE void rotate_into_plane(double *s, const double *n)
 {
-  const double mag0 = norm3(s);
-  if (mag0 == 0.0) return;
+  const double m0sq = dot3(s, s);
+  if (m0sq == 0.0) return;
   const double sn = dot3(s, n);
+  if (sn == 0.0) return;
   for (int k = 0; k < 3; ++k) s[k] -= sn * n[k];
-  const double mag1 = norm3(s);
-  if (mag1 > 0.0) {
-    const double scale = mag0 / mag1;
+  const double m1sq = dot3(s, s);
+  if (m1sq > 0.0) {
+    // scale = |s| before / after = sqrt(1 + y), y = sn^2 / m1sq; for the small turns of
+    // one step (y <= 1e-6) the series to y^2 is exact to double precision (error < y^3/16)
+    const double sn2 = sn * sn;
+    double scale;
+    if (sn2 <= 1e-6 * m1sq) {
+      const double y = sn2 / m1sq;
+      scale = 1.0 + y * (0.5 - 0.125 * y);
+    } else {
+      scale = std::sqrt(m0sq / m1sq);
+    }
     for (int k = 0; k < 3; ++k) s[k] *= scale;
   }
 }
@@ -57,23 +75,21 @@ struct Kinematics {
   double ws[3];     // relative rotation rate perpendicular to n (bending rate)
 };
 
-inline void kinematics(const double *xa, const double *xb, const double *va, const double *vb,
-                       const double *wa, const double *wb, double ra, double rb, Kinematics &k)
+// fa = ra / (ra + rb): the share of d on a's side (constant for a pair of grains)
+BG_INLINE void kinematics_f(const double *xa, const double *xb, const double *va, const double *vb,
+                            const double *wa, const double *wb, double fa, Kinematics &k)
 {
   double r[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
   k.d = norm3(r);
-  for (int c = 0; c < 3; ++c) k.n[c] = r[c] / k.d;
-  k.la = k.d * ra / (ra + rb);
+  const double inv_d = 1.0 / k.d;
+  for (int c = 0; c < 3; ++c) k.n[c] = r[c] * inv_d;
+  k.la = k.d * fa;
   k.lb = k.d - k.la;
-  double ca[3], cb[3], arm_a[3], arm_b[3];
-  for (int c = 0; c < 3; ++c) {
-    arm_a[c] = k.la * k.n[c];
-    arm_b[c] = -k.lb * k.n[c];
-  }
-  cross3(wa, arm_a, ca);
-  cross3(wb, arm_b, cb);
-  double vrel[3];
-  for (int c = 0; c < 3; ++c) vrel[c] = (vb[c] + cb[c]) - (va[c] + ca[c]);
+  // vrel = (vb + wb x (-lb n)) - (va + wa x (la n)) = (vb - va) - (la wa + lb wb) x n
+  double wl[3], wxn[3], vrel[3];
+  for (int c = 0; c < 3; ++c) wl[c] = k.la * wa[c] + k.lb * wb[c];
+  cross3(wl, k.n, wxn);
+  for (int c = 0; c < 3; ++c) vrel[c] = (vb[c] - va[c]) - wxn[c];
   k.vn = dot3(vrel, k.n);
   for (int c = 0; c < 3; ++c) k.vt[c] = vrel[c] - k.vn * k.n[c];
   double wrel[3] = {wb[0] - wa[0], wb[1] - wa[1], wb[2] - wa[2]};
@@ -81,22 +97,23 @@ inline void kinematics(const double *xa, const double *xb, const double *va, con
   for (int c = 0; c < 3; ++c) k.ws[c] = wrel[c] - k.wn * k.n[c];
 }
 
+BG_INLINE void kinematics(const double *xa, const double *xb, const double *va, const double *vb,
+                          const double *wa, const double *wb, double ra, double rb, Kinematics &k)
+{
+  kinematics_f(xa, xb, va, vb, wa, wb, ra / (ra + rb), k);
+}
+
 // Force F_b and torques on a and b from a force acting at the contact point plus a
 // pure couple M_b on b (-M_b on a). Angular momentum is conserved exactly:
 // (x_b - x_a) x F_b + (la + lb)(-n) x F_b = 0 because la + lb = d.
-inline void torques(const Kinematics &k, const double *Fb, const double *Mb, double *Ta, double *Tb)
+BG_INLINE void torques(const Kinematics &k, const double *Fb, const double *Mb, double *Ta, double *Tb)
 {
-  double arm_a[3], arm_b[3], Fa[3];
+  // T_a = (la n) x (-F_b) - M_b,  T_b = (-lb n) x F_b + M_b
+  double nF[3];
+  cross3(k.n, Fb, nF);
   for (int c = 0; c < 3; ++c) {
-    arm_a[c] = k.la * k.n[c];
-    arm_b[c] = -k.lb * k.n[c];
-    Fa[c] = -Fb[c];
-  }
-  cross3(arm_a, Fa, Ta);
-  cross3(arm_b, Fb, Tb);
-  for (int c = 0; c < 3; ++c) {
-    Ta[c] -= Mb[c];
-    Tb[c] += Mb[c];
+    Ta[c] = -k.la * nF[c] - Mb[c];
+    Tb[c] = -k.lb * nF[c] + Mb[c];
   }
 }
 
@@ -109,7 +126,24 @@ struct ContactParams {
   double kn, kt;        // linear: spring constants [N/m]
   double beta;          // damping from restitution: ln e / sqrt(ln^2 e + pi^2) (<= 0)
   double mu;            // Coulomb friction coefficient
+  double mu_r;          // rolling resistance coefficient (0: none), unbonded contacts only
+  // derived by contact_prepare(): dashpot gamma = cgn sqrt(a m*) (Hertz, a = contact
+  // radius) or cgn sqrt(m*) (linear); the same with cgt for the tangential one
+  double cgn, cgt;
 };
+
+// Fill the derived constants of p (call after setting model, Ystar, Gstar, kn, kt, beta).
+inline void contact_prepare(ContactParams &p)
+{
+  if (p.model == HERTZ) {
+    const double c = -2.0 * std::sqrt(5.0 / 6.0) * p.beta;
+    p.cgn = c * std::sqrt(2.0 * p.Ystar);  // sqrt(Sn m*) = sqrt(2 Y* a m*)
+    p.cgt = c * std::sqrt(8.0 * p.Gstar);  // sqrt(St m*) = sqrt(8 G* a m*)
+  } else {
+    p.cgn = -2.0 * p.beta * std::sqrt(p.kn);
+    p.cgt = -2.0 * p.beta * std::sqrt(p.kt);
+  }
+}
 
 // Effective moduli for two grains of the same material (E, nu), as in LIGGGHTS:
 // Y* = E / (2 (1 - nu^2)),  G* = G / (2 (2 - nu)) with G = E / (2 (1 + nu)).
@@ -124,6 +158,7 @@ inline double beta_from_restitution(double e)
 
 struct ContactResult {
   double F[3];    // force on b
+  double fn;      // normal force (>= 0)
   double energy;  // elastic energy (normal + tangential spring)
 };
 
@@ -131,26 +166,25 @@ struct ContactResult {
 // tangential spring displacement of b, updated in place. Damping: normal and
 // tangential dashpots of Tsuji type, 2 sqrt(5/6) |beta| sqrt(S m*) for Hertz,
 // 2 |beta| sqrt(k m*) for linear springs; e = 1 gives none.
-inline void contact(const Kinematics &k, double overlap, double Reff, double meff, double dt,
+BG_INLINE void contact(const Kinematics &k, double overlap, double Reff, double meff, double dt,
                     const ContactParams &p, double *shear, ContactResult &out)
 {
   double kn, kt, gn, gt, fel;
   if (p.model == HERTZ) {
     const double a = std::sqrt(Reff * overlap);  // contact radius
-    const double Sn = 2.0 * p.Ystar * a;
-    const double St = 8.0 * p.Gstar * a;
     kn = 4.0 / 3.0 * p.Ystar * a;  // F = kn * overlap = 4/3 Y* sqrt(R) d^1.5
-    kt = St;
-    const double c = -2.0 * std::sqrt(5.0 / 6.0) * p.beta;
-    gn = c * std::sqrt(Sn * meff);
-    gt = c * std::sqrt(St * meff);
+    kt = 8.0 * p.Gstar * a;        // St
+    const double sam = std::sqrt(a * meff);
+    gn = p.cgn * sam;
+    gt = p.cgt * sam;
     fel = kn * overlap;
     out.energy = 0.4 * fel * overlap;  // integral of kn(d) d  =  2/5 F d
   } else {
     kn = p.kn;
     kt = p.kt;
-    gn = -2.0 * p.beta * std::sqrt(kn * meff);
-    gt = -2.0 * p.beta * std::sqrt(kt * meff);
+    const double sm = std::sqrt(meff);
+    gn = p.cgn * sm;
+    gt = p.cgt * sm;
     fel = kn * overlap;
     out.energy = 0.5 * fel * overlap;
   }
@@ -162,10 +196,11 @@ inline void contact(const Kinematics &k, double overlap, double Reff, double mef
   for (int c = 0; c < 3; ++c) shear[c] += k.vt[c] * dt;
   double ft[3];
   for (int c = 0; c < 3; ++c) ft[c] = -kt * shear[c] - gt * k.vt[c];
-  const double ftmag = norm3(ft);
+  const double ftsq = dot3(ft, ft);
   const double fcrit = p.mu * fn;
-  if (ftmag > fcrit) {
+  if (ftsq > fcrit * fcrit) {
     // sliding: cap at the Coulomb limit; set the spring to what the capped force implies
+    const double ftmag = std::sqrt(ftsq);
     const double s = (ftmag > 0.0) ? fcrit / ftmag : 0.0;
     for (int c = 0; c < 3; ++c) {
       ft[c] *= s;
@@ -175,6 +210,21 @@ inline void contact(const Kinematics &k, double overlap, double Reff, double mef
   const double s2 = dot3(shear, shear);
   out.energy += 0.5 * kt * s2;
   for (int c = 0; c < 3; ++c) out.F[c] = fn * k.n[c] + ft[c];
+  out.fn = fn;
+}
+
+// Constant-torque rolling resistance: a couple of magnitude mu_r R* F_n against the
+// relative rolling rate ws (rotation of b relative to a perpendicular to n), on b
+// (-Mb on a); none while ws = 0. Dissipative only (no spring, no stored energy).
+BG_INLINE void rolling_torque(const Kinematics &k, double mu_r, double Reff, double fn, double *Mb)
+{
+  const double wsq = dot3(k.ws, k.ws);
+  if (wsq == 0.0 || fn <= 0.0) {
+    Mb[0] = Mb[1] = Mb[2] = 0.0;
+    return;
+  }
+  const double s = -mu_r * Reff * fn / std::sqrt(wsq);
+  for (int c = 0; c < 3; ++c) Mb[c] = s * k.ws[c];
 }
 
 // ---------------------------------------------------------------- parallel bond
@@ -225,45 +275,101 @@ struct BondResult {
   double tau;       // largest shear stress [Pa] (PC04 eq. 5)
   double strength_s;// shear strength c - sigma_bar tan(phi) with sigma_bar tension positive
   double B;         // breaking measure max(sigma/sigma_t, tau/strength_s); break at B >= 1
-  int mode;         // the mode that B came from (BROKEN_TENSION or BROKEN_SHEAR)
+  int mode;         // the mode that B came from (BROKEN_TENSION or BROKEN_SHEAR; INTACT: not evaluated)
   double energy;    // elastic energy stored in the bond
 };
+
+// Per-bond constants: everything of PC04 eq. 2-5 that depends only on the two grains
+// (radii, masses) and the type-pair parameters. The adapter computes them when its bond
+// list is built (each reneighbouring) instead of every step.
+struct BondConst {
+  double knA, ksA;   // normal, shear stiffness of the bond [N/m]
+  double knI, ksJ;   // bending, twisting stiffness [N m]
+  double cn, cs;     // dashpots 2 damp sqrt(k A m*) [N s/m]
+  double invA, R_I;  // 1/A and R/I for the stresses of eq. 5 (R/J = R/I / 2)
+};
+
+inline void bond_prepare(const BondParams &p, const BondGeom &g, double meff, BondConst &c)
+{
+  c.knA = g.kn * g.A;
+  c.ksA = g.ks * g.A;
+  c.knI = g.kn * g.I;
+  c.ksJ = g.ks * g.J;
+  c.cn = 2.0 * p.damp * std::sqrt(c.knA * meff);
+  c.cs = 2.0 * p.damp * std::sqrt(c.ksA * meff);
+  c.invA = 1.0 / g.A;
+  c.R_I = g.R / g.I;
+}
+
+inline void bond_prepare(const BondParams &p, double ra, double rb, double meff, BondConst &c)
+{
+  BondGeom g;
+  bond_geometry(p, ra, rb, g);
+  bond_prepare(p, g, meff, c);
+}
 
 // Advance one bond by one step (PC04 eq. 2-4): the normal force follows the
 // total stretch (equal to the increments for a straight bond, and free of drift),
 // shear force, twisting and bending moments are incremental in the rotating frame.
 // energy = false skips the elastic energy (out.energy = 0): only needed for compute pe.
-inline void bond_update(const Kinematics &k, const BondGeom &g, const BondParams &p, double meff,
-                        double dt, BondState &s, BondResult &out, bool energy = true)
+// exact = false: sigma, tau and B are evaluated only for a bond that may break; for
+// the others out.B = 0 (B < 1 for certain), out.sigma = out.tau = 0, out.mode = INTACT.
+BG_INLINE void bond_step(const Kinematics &k, const BondConst &c, const BondParams &p, double dt,
+                         BondState &s, BondResult &out, bool energy = true, bool exact = true)
 {
-  const double stretch = k.d - s.L0;          // > 0 in tension
-  const double fn_el = -g.kn * g.A * stretch;  // along n, on b
+  const double stretch = k.d - s.L0;     // > 0 in tension
+  const double fn_el = -c.knA * stretch;  // along n, on b
   rotate_into_plane(s.Fs, k.n);
-  for (int c = 0; c < 3; ++c) s.Fs[c] -= g.ks * g.A * k.vt[c] * dt;
+  const double ksAdt = c.ksA * dt;
+  for (int q = 0; q < 3; ++q) s.Fs[q] -= ksAdt * k.vt[q];
   if (p.mode == BOND_PARALLEL) {
     rotate_into_plane(s.Mb, k.n);
-    s.Mt -= g.ks * g.J * k.wn * dt;
-    for (int c = 0; c < 3; ++c) s.Mb[c] -= g.kn * g.I * k.ws[c] * dt;
+    s.Mt -= c.ksJ * k.wn * dt;
+    const double knIdt = c.knI * dt;
+    for (int q = 0; q < 3; ++q) s.Mb[q] -= knIdt * k.ws[q];
   } else {
     s.Mt = 0.0;
     s.Mb[0] = s.Mb[1] = s.Mb[2] = 0.0;
   }
   // dashpots (not stored, not part of the strength check)
-  const double cn = 2.0 * p.damp * std::sqrt(g.kn * g.A * meff);
-  const double cs = 2.0 * p.damp * std::sqrt(g.ks * g.A * meff);
-  const double fn = fn_el - cn * k.vn;
-  for (int c = 0; c < 3; ++c) {
-    out.F[c] = fn * k.n[c] + s.Fs[c] - cs * k.vt[c];
-    out.M[c] = s.Mt * k.n[c] + s.Mb[c];
+  const double fn = fn_el - c.cn * k.vn;
+  for (int q = 0; q < 3; ++q) {
+    out.F[q] = fn * k.n[q] + s.Fs[q] - c.cs * k.vt[q];
+    out.M[q] = s.Mt * k.n[q] + s.Mb[q];
   }
 
+  const double Fs_sq = dot3(s.Fs, s.Fs);
+  const double Mb_sq = dot3(s.Mb, s.Mb);
+  out.energy = energy ? 0.5 * fn_el * fn_el / c.knA + 0.5 * Fs_sq / c.ksA + 0.5 * s.Mt * s.Mt / c.ksJ +
+                            0.5 * Mb_sq / c.knI
+                      : 0.0;
+
   // PC04 eq. 5: sigma_max = -Fn/A + |Mb| R / I, tau_max = |Fs|/A + |Mt| R / J
-  const double Fs_mag = norm3(s.Fs);
-  const double Mb_mag = norm3(s.Mb);
-  const double sigma_bar = -fn_el / g.A;  // mean normal stress, tension > 0
-  out.sigma = sigma_bar + Mb_mag * g.R / g.I;
-  out.tau = Fs_mag / g.A + std::fabs(s.Mt) * g.R / g.J;
+  const double sigma_bar = -fn_el * c.invA;  // mean normal stress, tension > 0
   out.strength_s = p.coh - sigma_bar * p.tanphi;
+  if (!exact) {
+    // Most bonds are far from breaking: decide that without square roots or divisions
+    // (squared comparisons, with a relative margin of 1e-9 for rounding); only a bond
+    // that may reach B >= 1 gets the exact measure below.
+    const double m = 1.0 - 1e-9;
+    const double ts = m * p.sigma_t - sigma_bar;  // |Mb| R/I must reach this in tension
+    const bool tension = ts <= 0.0 || Mb_sq * c.R_I * c.R_I >= ts * ts;
+    bool shear = out.strength_s <= 0.0;
+    if (!shear) {
+      const double tt = m * out.strength_s - std::fabs(s.Mt) * (0.5 * c.R_I);  // |Fs|/A must reach this
+      shear = tt <= 0.0 || Fs_sq * c.invA * c.invA >= tt * tt;
+    }
+    if (!tension && !shear) {
+      out.sigma = out.tau = 0.0;  // not evaluated
+      out.B = 0.0;
+      out.mode = INTACT;
+      return;
+    }
+  }
+  const double Fs_mag = std::sqrt(Fs_sq);
+  const double Mb_mag = std::sqrt(Mb_sq);
+  out.sigma = sigma_bar + Mb_mag * c.R_I;
+  out.tau = Fs_mag * c.invA + std::fabs(s.Mt) * (0.5 * c.R_I);
   const double Bt = out.sigma / p.sigma_t;
   double Bs;
   if (out.strength_s > 0.0)
@@ -277,12 +383,15 @@ inline void bond_update(const Kinematics &k, const BondGeom &g, const BondParams
     out.B = Bs;
     out.mode = BROKEN_SHEAR;
   }
-  if (!energy) {
-    out.energy = 0.0;
-    return;
-  }
-  out.energy = 0.5 * fn_el * fn_el / (g.kn * g.A) + 0.5 * Fs_mag * Fs_mag / (g.ks * g.A) +
-               0.5 * s.Mt * s.Mt / (g.ks * g.J) + 0.5 * Mb_mag * Mb_mag / (g.kn * g.I);
+}
+
+// One bond step from the raw parameters (constants derived on the spot).
+inline void bond_update(const Kinematics &k, const BondGeom &g, const BondParams &p, double meff,
+                        double dt, BondState &s, BondResult &out, bool energy = true)
+{
+  BondConst c;
+  bond_prepare(p, g, meff, c);
+  bond_step(k, c, p, dt, s, out, energy);
 }
 
 }  // namespace BondGran
