@@ -311,6 +311,20 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
     L.first[i] = n;
     const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2], vi = vol[i];
     double si = 0.0;
+    // pair (i, k): stored if inside the support (returns true, W in w)
+    auto keep = [&](int k, double &w) -> bool {
+      const double dx = xi - xs[3 * k], dy = yi - xs[3 * k + 1], dz = zi - xs[3 * k + 2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= cut2) return false;
+      double g;
+      kern.eval_g(std::sqrt(r2), w, g);
+      jj[n] = k;
+      gg[n] = g;
+      cc[n] = cscale * laplacian_weight(g, r2, eta2);
+      ++n;
+      si += vol[k] * w;
+      return true;
+    };
     int top = i;
     const int e = L.cfirst[i + 1];
     int m = L.cfirst[i];
@@ -318,34 +332,15 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
     for (; m < e; ++m) {
       const int k = L.cj[m];
       if (k >= nl) break;
-      const double dx = xi - xs[3 * k], dy = yi - xs[3 * k + 1], dz = zi - xs[3 * k + 2];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= cut2) continue;
-      double w, g;
-      kern.eval_g(std::sqrt(r2), w, g);
-      jj[n] = k;
-      gg[n] = g;
-      cc[n] = cscale * laplacian_weight(g, r2, eta2);
-      ++n;
-      si += vol[k] * w;
+      double w;
+      if (!keep(k, w)) continue;
       S[k] += vi * w;
       top = std::max(top, k);
     }
     L.mid[i] = n;
     L.jmax[i] = top;
-    for (; m < e; ++m) {  // ghosts: i only
-      const int k = L.cj[m];
-      const double dx = xi - xs[3 * k], dy = yi - xs[3 * k + 1], dz = zi - xs[3 * k + 2];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= cut2) continue;
-      double w, g;
-      kern.eval_g(std::sqrt(r2), w, g);
-      jj[n] = k;
-      gg[n] = g;
-      cc[n] = cscale * laplacian_weight(g, r2, eta2);
-      ++n;
-      si += vol[k] * w;
-    }
+    double w;
+    for (; m < e; ++m) keep(L.cj[m], w);  // ghosts: i only
     S[i] += si;
   }
   L.first[nl] = n;
