@@ -2,7 +2,7 @@
 # Terzaghi consolidation of a DEM oedometer pack with fix sp/porepressure:
 # prepare the pack, measure its drained oedometric modulus M, run the coupled
 # consolidation, plot against the analytic solution -> out/terzaghi.png
-# (about 3 minutes on one core). Usage: examples/terzaghi/run.sh [path/to/liggghts-poresp]
+# (about 2 minutes on one core). Usage: examples/terzaghi/run.sh [path/to/liggghts-poresp]
 # Env NZ: lattice layers of the column, 50 (default, ~3200 spheres, H/d about 37: the
 # test pp_terzaghi_fine) or 25 (~1600 spheres, the coarse test pp_terzaghi, 2x faster).
 set -euo pipefail
