@@ -3,6 +3,7 @@ drained oedometric modulus M (platen travel of the drained run), the fix's poros
 the load step, drainage length H, c_v, p0, and the analytic solution (PHYSICS 6.5).
 Shared by examples/terzaghi/plot.py and unittest/porepressure/check_terzaghi.py."""
 import math
+import os
 import numpy as np
 import poresp_io as io
 
@@ -81,3 +82,24 @@ class Case:
             if sel.sum() >= 10:
                 out.append((z[sel].mean(), p[sel].mean()))
         return np.array(out)
+
+    def errors(self, coupled_dir, targets=(0.05, 0.2, 0.5)):
+        """For each target T, the dump closest to it: (T, max layer-mean pressure error / p0,
+        settlement error / final settlement, numerical and exact settlement). Raises if no
+        dump lies within 15% of a target."""
+        steps = sorted(int(s) for s in self.t["Step"]
+                       if s > self.step0 and os.path.exists(f"{coupled_dir}/prof.{int(s)}.txt"))
+        s_final = self.H0 * Q / self.M
+        out = []
+        for Tt in targets:
+            st = min(steps, key=lambda s: abs(self.T(s) - Tt))
+            T = float(self.T(st))
+            if abs(T - Tt) / Tt >= 0.15:
+                raise ValueError(f"no dump near T = {Tt} (closest {T:.3f}); run longer")
+            lm = self.layer_means(io.dump(f"{coupled_dir}/prof.{st}.txt"))
+            err = max(abs(p - self.pressure([self.z_drain - z], T)[0]) / self.p0 for z, p in lm)
+            row = list(self.t["Step"]).index(st)
+            s_num = self.t[self.zc][0] - self.t[self.zc][row]
+            s_exact = self.settlement(T)
+            out.append((T, err, abs(s_num - s_exact) / s_final, s_num, s_exact))
+        return out

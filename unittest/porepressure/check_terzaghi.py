@@ -7,29 +7,16 @@ usage: check_terzaghi.py DRAINED_DIR [PROFILE_TOL SETTLEMENT_TOL] (defaults 0.03
 the tolerance of the specification)."""
 import os
 import sys
-import poresp_io as io
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../examples/terzaghi"))
-from terzaghi_case import Case, Q  # noqa: E402
+from terzaghi_case import Case  # noqa: E402
 
 ptol = float(sys.argv[2]) if len(sys.argv) > 2 else 0.03
 stol = float(sys.argv[3]) if len(sys.argv) > 3 else 0.03
 c = Case(sys.argv[1], ".")
 print(f"M = {c.M:.4e} Pa  n = {c.n:.4f}  H = {c.H*1e3:.2f} mm  c_v = {c.cv:.4e} m^2/s  p0 = {c.p0:.1f} Pa")
-t = c.t
-steps = sorted(int(s) for s in t["Step"] if s > c.step0 and os.path.exists(f"prof.{int(s)}.txt"))
-s_final = c.H0 * Q / c.M
 ok = True
-for Tt in (0.05, 0.2, 0.5):
-    st = min(steps, key=lambda s: abs(c.T(s) - Tt))
-    T = c.T(st)
-    assert abs(T - Tt) / Tt < 0.15, f"no dump near T = {Tt} (closest {T:.3f}); run longer"
-    lm = c.layer_means(io.dump(f"prof.{st}.txt"))
-    err = max(abs(p - c.pressure([c.z_drain - z], T)[0]) / c.p0 for z, p in lm)
-    row = list(t["Step"]).index(st)
-    s_num = t[c.zc][0] - t[c.zc][row]
-    s_exact = c.settlement(T)
-    serr = abs(s_num - s_exact) / s_final
+for T, err, serr, s_num, s_exact in c.errors("."):
     print(f"T = {T:.3f}: max layer error {100*err:.2f}% of p0; settlement {s_num*1e6:.2f} um "
           f"vs {s_exact*1e6:.2f} um ({100*serr:.2f}% of final)")
     ok &= err <= ptol and serr <= stol
