@@ -60,20 +60,13 @@ struct Kernel {
     return sigma * 0.25 * b * b * b;
   }
 
-  // W and W' together (one evaluation of the common factors; the pair loop's kernel)
+  // W and W' together (the per-particle reference pair loop's kernel): W'(r) = g r
   void eval(double r, double &w, double &dw) const
   {
-    const double q = r * inv_h;
-    if (q >= 2.0) { w = 0.0; dw = 0.0; return; }
-    if (type == KERNEL_WENDLAND_C2) {
-      const double a = 1.0 - 0.5 * q;
-      const double a3 = a * a * a;
-      w = sigma * a3 * a * (2.0 * q + 1.0);
-      dw = -5.0 * sigma * q * a3 * inv_h;
-      return;
-    }
-    w = W(r);
-    dw = dWdr(r);
+    if (r * inv_h >= 2.0) { w = 0.0; dw = 0.0; return; }
+    double g;
+    eval_g(r, w, g);
+    dw = g * r;
   }
 
   // W and g = W'(r)/r for r < support (the half-list sweeps' kernel, sp_operators.h).
