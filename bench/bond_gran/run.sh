@@ -14,17 +14,11 @@
 # (figures regenerated; the notes after the marker line are kept).
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
-REPO=$(cd "$HERE/../.." && pwd)
+source "$HERE/../bench_env.sh"
 OUT=${OUT:-$REPO/bench/out/bond_gran}
 N=${N:-300}
 ROUNDS=${ROUNDS:-3}
 NPS=${NPS:-"1"}
-BIN=${LIGGGHTS:-$REPO/build/liggghts-poresp}
-if [ ! -x "$BIN" ]; then
-  (cd "$REPO" && cmake -S . -B build >/dev/null && cmake --build build -j2 >/dev/null)
-fi
-MPIRUN="mpirun --oversubscribe"
-[ "$(id -u)" = 0 ] && MPIRUN="$MPIRUN --allow-run-as-root"
 mkdir -p "$OUT/runs" "$OUT/pack"
 
 # --- the packings (cached) ---------------------------------------------------------

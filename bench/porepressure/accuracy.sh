@@ -8,16 +8,12 @@
 # Usage: bench/porepressure/accuracy.sh   (env: HODS, EVERYS, NZ (50), LIGGGHTS, OUT)
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
-REPO=$(cd "$HERE/../.." && pwd)
+source "$HERE/../bench_env.sh"
 EX=$REPO/examples/terzaghi
 OUT=${OUT:-$REPO/bench/out/accuracy}
 HODS=${HODS:-"0.8 1.0 1.2 1.6"}
 EVERYS=${EVERYS:-"5 20"}
 NZ=${NZ:-50}
-BIN=${LIGGGHTS:-$REPO/build/liggghts-poresp}
-if [ ! -x "$BIN" ]; then
-  (cd "$REPO" && cmake -S . -B build >/dev/null && cmake --build build -j2 >/dev/null)
-fi
 perm=$(/usr/bin/python3 -c "print(3e-12 * ($NZ / 25.0) ** 2)")  # same T per step at any height
 mkdir -p "$OUT"
 # the preloaded column and its drained modulus, once (cached)

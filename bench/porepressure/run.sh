@@ -10,18 +10,12 @@
 # the hand-written notes after the marker line are kept).
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
-REPO=$(cd "$HERE/../.." && pwd)
+source "$HERE/../bench_env.sh"
 OUT=${OUT:-$REPO/bench/out/porepressure}
 N=${N:-1000}
 ROUNDS=${ROUNDS:-3}
 NPS=${NPS:-"1 2"}
 N0=${N0:-0.4}; PERM=${PERM:-1e-17}; KF=${KF:-2e3}; HOD=${HOD:-1.0}
-BIN=${LIGGGHTS:-$REPO/build/liggghts-poresp}
-if [ ! -x "$BIN" ]; then
-  (cd "$REPO" && cmake -S . -B build >/dev/null && cmake --build build -j2 >/dev/null)
-fi
-MPIRUN="mpirun --oversubscribe"
-[ "$(id -u)" = 0 ] && MPIRUN="$MPIRUN --allow-run-as-root"
 mkdir -p "$OUT/runs"
 
 # --- the pack, once (cached) ---------------------------------------------------

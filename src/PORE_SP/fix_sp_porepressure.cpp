@@ -63,7 +63,7 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       Kf_(2.2e9), mu_(1.0e-3), k0_(-1.0), alpha_(1.0),
       Ks_(std::numeric_limits<double>::infinity()), kozeny_(0),
       p_ref_(0.0), p_cav_(-std::numeric_limits<double>::infinity()),
-      p_init_value_(0.0), symmetric_gradient_(1), strain_divergence_(1), surface_auto_(1),
+      p_init_{0.0, std::string()}, symmetric_gradient_(1), strain_divergence_(1), surface_auto_(1),
       surface_scale_(1.0), nevery_(1), substep_safety_(0.9), max_substeps_(1.0e4),
       h_(0.0), eta2_(0.0), dim_(3), h_fixed_(false),
       store_(NULL), last_update_(-1), forces_valid_(false), list_lastcall_(-1),
@@ -160,8 +160,7 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       iarg += 2;
     } else if (strcmp(kw, "p_init") == 0) {
       need(1);
-      if (strncmp(arg[iarg + 1], "v_", 2) == 0) p_init_var_ = arg[iarg + 1] + 2;
-      else p_init_value_ = number(kw, arg[iarg + 1]);
+      p_init_ = parse_pressure(kw, arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(kw, "cavitation") == 0) {
       need(1);
@@ -173,9 +172,7 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       Drained d;
       d.group = arg[iarg + 1];
       d.bit = group_bit(kw, arg[iarg + 1]);
-      d.value = 0.0;
-      if (strncmp(arg[iarg + 2], "v_", 2) == 0) d.var = arg[iarg + 2] + 2;
-      else d.value = number(kw, arg[iarg + 2]);
+      d.p = parse_pressure(kw, arg[iarg + 2]);
       drained_.push_back(d);
       iarg += 3;
     } else if (strcmp(kw, "every") == 0) {
@@ -193,9 +190,7 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       DrainedWall d;
       d.id = arg[iarg + 1];
       d.wall = NULL;
-      d.value = 0.0;
-      if (strncmp(arg[iarg + 2], "v_", 2) == 0) d.var = arg[iarg + 2] + 2;
-      else d.value = number(kw, arg[iarg + 2]);
+      d.p = parse_pressure(kw, arg[iarg + 2]);
       drained_walls_.push_back(d);
       iarg += 3;
     } else if (strcmp(kw, "wall") == 0) {
@@ -318,55 +313,23 @@ void FixSPPorePressure::init()
     error->all(FLERR, "Fix sp/porepressure: dimension changed since the fix was defined");
   for (size_t k = 0; k < drained_.size(); ++k) {
     drained_[k].bit = group_bit("drained", drained_[k].group.c_str());
-    if (!drained_[k].var.empty()) {
-      int iv = input->variable->find(const_cast<char *>(drained_[k].var.c_str()));
-      if (iv < 0 || !input->variable->equalstyle(iv)) {
-        char msg[256];
-        snprintf(msg, sizeof(msg), "Fix sp/porepressure: drained pressure v_%s is not an equal-style variable",
-                 drained_[k].var.c_str());
-        error->all(FLERR, msg);
-      }
-    }
+    check_equal_pressure("drained", drained_[k].p);
   }
-  if (!p_init_var_.empty()) {
-    int iv = input->variable->find(const_cast<char *>(p_init_var_.c_str()));
+  if (!p_init_.var.empty()) {
+    int iv = input->variable->find(const_cast<char *>(p_init_.var.c_str()));
     if (iv < 0 || !(input->variable->atomstyle(iv) || input->variable->equalstyle(iv))) {
       char msg[256];
       snprintf(msg, sizeof(msg), "Fix sp/porepressure: p_init v_%s is not an atom- or equal-style variable",
-               p_init_var_.c_str());
+               p_init_.var.c_str());
       error->all(FLERR, msg);
     }
   }
 
   walls_.clear();
-  for (size_t k = 0; k < wall_ids_.size(); ++k) {
-    const int ifix = modify->find_fix(wall_ids_[k].c_str());
-    FixSPWallServo *w = (ifix >= 0) ? dynamic_cast<FixSPWallServo *>(modify->fix[ifix]) : NULL;
-    if (!w) {
-      char msg[256];
-      snprintf(msg, sizeof(msg), "Fix sp/porepressure: wall '%s' is not a fix sp/wall/servo", wall_ids_[k].c_str());
-      error->all(FLERR, msg);
-    }
-    walls_.push_back(w);
-  }
+  for (size_t k = 0; k < wall_ids_.size(); ++k) walls_.push_back(find_wall("wall", wall_ids_[k]));
   for (size_t k = 0; k < drained_walls_.size(); ++k) {
-    DrainedWall &d = drained_walls_[k];
-    const int ifix = modify->find_fix(d.id.c_str());
-    d.wall = (ifix >= 0) ? dynamic_cast<FixSPWallServo *>(modify->fix[ifix]) : NULL;
-    if (!d.wall) {
-      char msg[256];
-      snprintf(msg, sizeof(msg), "Fix sp/porepressure: drained_wall '%s' is not a fix sp/wall/servo", d.id.c_str());
-      error->all(FLERR, msg);
-    }
-    if (!d.var.empty()) {
-      int iv = input->variable->find(const_cast<char *>(d.var.c_str()));
-      if (iv < 0 || !input->variable->equalstyle(iv)) {
-        char msg[256];
-        snprintf(msg, sizeof(msg), "Fix sp/porepressure: drained_wall pressure v_%s is not an equal-style variable",
-                 d.var.c_str());
-        error->all(FLERR, msg);
-      }
-    }
+    drained_walls_[k].wall = find_wall("drained_wall", drained_walls_[k].id);
+    check_equal_pressure("drained_wall", drained_walls_[k].p);
   }
   if (wall_prev_.size() != walls_.size()) {
     wall_prev_.resize(walls_.size());
@@ -648,8 +611,8 @@ void FixSPPorePressure::initialize_new_atoms()
   if (!anyall) return;
 
   std::vector<double> pinit;
-  if (!p_init_var_.empty()) {
-    int iv = input->variable->find(const_cast<char *>(p_init_var_.c_str()));
+  if (!p_init_.var.empty()) {
+    int iv = input->variable->find(const_cast<char *>(p_init_.var.c_str()));
     if (input->variable->atomstyle(iv)) {
       pinit.assign(nlocal, 0.0);
       input->variable->compute_atom(iv, igroup, pinit.data(), 1, 0);
@@ -663,7 +626,7 @@ void FixSPPorePressure::initialize_new_atoms()
     s[i][COL_S0] = S;
     s[i][COL_LNS] = std::log(S);
     s[i][COL_EPSDOT] = 0.0;
-    s[i][COL_P] = pinit.empty() ? p_init_value_ : pinit[i];
+    s[i][COL_P] = pinit.empty() ? p_init_.value : pinit[i];
     s[i][COL_N] = n0_;
     s[i][COL_KAPPA] = k0_ / mu_;
     double xu[3];
@@ -678,11 +641,46 @@ void FixSPPorePressure::initialize_new_atoms()
   forward(STAGE_OMEGA_KAPPA);
 }
 
-double FixSPPorePressure::drained_value(const std::string &var, double value)
+// A pressure argument: a number, or v_name of a variable evaluated when used.
+FixSPPorePressure::Pressure FixSPPorePressure::parse_pressure(const char *kw, const char *a)
 {
-  if (var.empty()) return value;
-  int iv = input->variable->find(const_cast<char *>(var.c_str()));
+  Pressure p{0.0, std::string()};
+  if (strncmp(a, "v_", 2) == 0) p.var = a + 2;
+  else p.value = number(kw, a);
+  return p;
+}
+
+// At init: a variable given to kw must exist and be equal-style (one value for all).
+void FixSPPorePressure::check_equal_pressure(const char *kw, const Pressure &p)
+{
+  if (p.var.empty()) return;
+  int iv = input->variable->find(const_cast<char *>(p.var.c_str()));
+  if (iv < 0 || !input->variable->equalstyle(iv)) {
+    char msg[256];
+    snprintf(msg, sizeof(msg), "Fix sp/porepressure: %s pressure v_%s is not an equal-style variable", kw,
+             p.var.c_str());
+    error->all(FLERR, msg);
+  }
+}
+
+double FixSPPorePressure::pressure_value(const Pressure &p)
+{
+  if (p.var.empty()) return p.value;
+  int iv = input->variable->find(const_cast<char *>(p.var.c_str()));
   return input->variable->compute_equal(iv);
+}
+
+// The fix sp/wall/servo named by keyword kw, or an ERROR.
+FixSPWallServo *FixSPPorePressure::find_wall(const char *kw, const std::string &id)
+{
+  const int ifix = modify->find_fix(id.c_str());
+  FixSPWallServo *w = (ifix >= 0) ? dynamic_cast<FixSPWallServo *>(modify->fix[ifix]) : NULL;
+  if (!w) {
+    char msg[256];
+    snprintf(msg, sizeof(msg), "Fix sp/porepressure: %s '%s' is not a fix sp/wall/servo", kw, id.c_str());
+    error->all(FLERR, msg);
+  }
+  return w;
 }
 
 // Drained particles (Dirichlet) and the cavitation clamp.
@@ -692,7 +690,7 @@ void FixSPPorePressure::enforce_pressure_bounds()
   const int *mask = atom->mask;
   double **s = store_;
   for (size_t k = 0; k < drained_.size(); ++k) {
-    const double pb = drained_value(drained_[k].var, drained_[k].value);
+    const double pb = pressure_value(drained_[k].p);
     for (int i = 0; i < nlocal; ++i)
       if ((mask[i] & groupbit) && (mask[i] & drained_[k].bit)) s[i][COL_P] = pb;
   }
@@ -722,7 +720,7 @@ void FixSPPorePressure::diffuse(double dt_total)
   for (size_t k = 0; k < drained_walls_.size(); ++k)
     PoreSP::half_dirichlet_images(pairs_, xs_.data(), om_.data(), kap_.data(), ss_.data(), eta2_, kernel_,
                                   drained_walls_[k].wall->axis(), drained_walls_[k].wall->position(),
-                                  drained_value(drained_walls_[k].var, drained_walls_[k].value), img_);
+                                  pressure_value(drained_walls_[k].p), img_);
   for (size_t t = 0; t < img_.size(); ++t) diag_[img_[t].i] += img_[t].c;
   // row diagonals: computed with the strain sweep (volumetric_strain)
   double diag_max = 0.0;

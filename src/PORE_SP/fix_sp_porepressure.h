@@ -77,8 +77,9 @@ class FixSPPorePressure : public Fix {
   double Kf_, mu_, k0_, alpha_, Ks_;
   int kozeny_;                   // permeability model: 0 constant, 1 Kozeny-Carman
   double p_ref_, p_cav_;
-  double p_init_value_;
-  std::string p_init_var_;       // atom- or equal-style variable name (empty: value)
+  // a pressure given as a number or as v_name (variable name; empty: the number)
+  struct Pressure { double value; std::string var; };
+  Pressure p_init_;              // p_init: atom- or equal-style variable allowed
   int symmetric_gradient_;
   int strain_divergence_;        // 1: corrected div of displacement, 0: -d ln S
   int surface_auto_;             // 1: surface traction normalised (see compute_forces)
@@ -86,13 +87,13 @@ class FixSPPorePressure : public Fix {
   int nevery_;
   double substep_safety_;
   double max_substeps_;
-  struct Drained { std::string group; int bit; double value; std::string var; };
+  struct Drained { std::string group; int bit; Pressure p; };
   std::vector<Drained> drained_;
   std::vector<std::string> wall_ids_;   // sp/wall/servo fixes mirrored by the strain measure
   std::vector<class FixSPWallServo *> walls_;
   std::vector<double> wall_prev_;       // wall positions at the last update
   // drained (porous) walls: sp/wall/servo planes held at a pore pressure (Dirichlet)
-  struct DrainedWall { std::string id; class FixSPWallServo *wall; double value; std::string var; };
+  struct DrainedWall { std::string id; class FixSPWallServo *wall; Pressure p; };
   std::vector<DrainedWall> drained_walls_;
   std::vector<PoreSP::ImageTerm> img_;  // image terms of the drained walls (scratch)
 
@@ -151,7 +152,10 @@ class FixSPPorePressure : public Fix {
   void update_pressure();
   void volumetric_strain(double dtc);
   void compute_stats();
-  double drained_value(const std::string &var, double value);
+  Pressure parse_pressure(const char *kw, const char *arg);
+  void check_equal_pressure(const char *kw, const Pressure &p);
+  double pressure_value(const Pressure &p);
+  class FixSPWallServo *find_wall(const char *kw, const std::string &id);
   void stability_report();
   void log_line(const char *msg);
   PoreSP::Field column(int c) const;
