@@ -476,16 +476,24 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
   }
   if (nplanes > 0) {
     // wall images (see corrected_divergence): the particle's own image, then its
-    // candidate neighbours (the list at cut + skin, as the per-particle form)
-    for (int i = 0; i < nl; ++i) {
-      for (int p = 0; p < nplanes; ++p)
-        mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * i, u + 3 * i, om[i], planes[p], kern, dim, acc + 16 * i);
-      for (int m = L.cfirst[i]; m < L.cfirst[i + 1]; ++m) {
-        const int k = L.cj[m];
-        for (int p = 0; p < nplanes; ++p) {
-          mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * k, u + 3 * k, om[k], planes[p], kern, dim, acc + 16 * i);
+    // candidate neighbours (the list at cut + skin, as the per-particle form). Only
+    // particles near a plane have images: for i and k on the same side, the image
+    // distance is at least |d_i| + |d_k|, so a pair with either end a support or more
+    // from the plane has no image term and is skipped before the call.
+    const double supp = kern.support();
+    for (int p = 0; p < nplanes; ++p) {
+      const Plane &pl = planes[p];
+      for (int i = 0; i < nl; ++i) {
+        const double di = xs[3 * i + pl.axis] - pl.pos;
+        if (std::fabs(di) >= supp) continue;
+        mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * i, u + 3 * i, om[i], pl, kern, dim, acc + 16 * i);
+        for (int m = L.cfirst[i]; m < L.cfirst[i + 1]; ++m) {
+          const int k = L.cj[m];
+          const double dk = xs[3 * k + pl.axis] - pl.pos;
+          if (std::fabs(dk) >= supp && dk * di >= 0.0) continue;
+          mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * k, u + 3 * k, om[k], pl, kern, dim, acc + 16 * i);
           if (k < nl)
-            mirror_term(xs + 3 * k, u + 3 * k, xs + 3 * i, u + 3 * i, om[i], planes[p], kern, dim, acc + 16 * k);
+            mirror_term(xs + 3 * k, u + 3 * k, xs + 3 * i, u + 3 * i, om[i], pl, kern, dim, acc + 16 * k);
         }
       }
     }
@@ -556,15 +564,19 @@ inline void half_dirichlet_images(const HalfPairList &L, const double *xs, const
     const double c = om[b] * harmonic(kappa[a], kappa[b]) * laplacian_weight(kern.dWdr(r) / r, r2, eta2) / Ss[a];
     if (c != 0.0) out.push_back(ImageTerm{a, b, c, pw});
   };
+  // only pairs with both ends within R of the plane can have an image term (the image
+  // distance is at least |d_i| + |d_k| for particles on the same side)
   const int nl = L.nlocal;
   for (int i = 0; i < nl; ++i) {
     const double di = xs[3 * i + axis] - pos;
-    const bool near_i = std::fabs(di) < R;
-    if (near_i) term(i, i);
+    if (std::fabs(di) >= R) continue;
+    term(i, i);
     for (int m = L.cfirst[i]; m < L.cfirst[i + 1]; ++m) {
       const int k = L.cj[m];
-      if (near_i) term(i, k);
-      if (k < nl && std::fabs(xs[3 * k + axis] - pos) < R) term(k, i);
+      const double dk = xs[3 * k + axis] - pos;
+      if (std::fabs(dk) >= R && dk * di >= 0.0) continue;
+      term(i, k);
+      if (k < nl) term(k, i);
     }
   }
 }
