@@ -394,19 +394,19 @@ void FixSPPorePressure::compute_smoothing_length()
 // stiffening (sets the DEM step), PHYSICS 5.
 void FixSPPorePressure::stability_report()
 {
-  double rmin = 1e300, rhomin = 1e300;
+  // the lightest grain material sets the limit (the estimate needs h, not the radius)
+  double rhomin = 1e300;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(atom->mask[i] & groupbit)) continue;
     double r = atom->radius[i];
     double V = (dim_ == 3) ? 4.0 / 3.0 * M_PI * r * r * r : M_PI * r * r;
-    rmin = std::min(rmin, r);
     rhomin = std::min(rhomin, atom->rmass[i] / V);
   }
-  double g[2], l[2] = {rmin, rhomin};
-  MPI_Allreduce(l, g, 2, MPI_DOUBLE, MPI_MIN, world);
-  if (g[0] >= 1e300) return;
+  double rho = 1e300;
+  MPI_Allreduce(&rhomin, &rho, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (rho >= 1e300) return;  // no particle in the group
   const double Ss = PoreSP::storage(n0_, Kf_, alpha_, Ks_);
-  const double dt_fluid = PoreSP::fluid_stable_dt(h_, g[1], alpha_, Ss);
+  const double dt_fluid = PoreSP::fluid_stable_dt(h_, rho, alpha_, Ss);
   dt_fluid_ = dt_fluid;
   const double dt_couple = update->dt * nevery_;
   // simple-cubic estimate of the diffusion limit for the log; the update uses the
@@ -756,10 +756,7 @@ void FixSPPorePressure::diffuse(double dt_total)
     // rows of held / non-group particles are computed too (their neighbours need the
     // pair terms anyway) and ignored
     PoreSP::half_apply(pairs_, om_.data(), p_.data(), ss_.data(), lap_.data());
-    for (size_t t = 0; t < img_.size(); ++t) {
-      const PoreSP::ImageTerm &m = img_[t];
-      lap_[m.i] += m.c * (2.0 * m.pw - p_[m.j] - p_[m.i]);
-    }
+    for (size_t t = 0; t < img_.size(); ++t) lap_[img_[t].i] += PoreSP::image_rate(img_[t], p_.data());
     for (int i = 0; i < nlocal; ++i)
       if (free_[i]) s[i][COL_P] += dts * lap_[i];
     enforce_pressure_bounds();

@@ -105,11 +105,18 @@ inline double dirichlet_row(const PairList &L, int i, const X &x, Field omega, F
   return diag;
 }
 
-// The image terms of row i: sum c' (p_j' - p_i) = sum c' (2 p_w - p_j - p_i).
-inline double apply_images(const ImageTerm *t, int n, int i, Field p, double p_w)
+// One image term's rate in row t.i: c' (p_j' - p_i) = c' (2 p_w - p_j - p_i).
+template <class P>
+inline double image_rate(const ImageTerm &t, const P &p)
+{
+  return t.c * (2.0 * t.pw - p[t.j] - p[t.i]);
+}
+
+// The sum of n image terms (e.g. those of one row, as dirichlet_row appends them).
+inline double apply_images(const ImageTerm *t, int n, Field p)
 {
   double acc = 0.0;
-  for (int k = 0; k < n; ++k) acc += t[k].c * (2.0 * p_w - p[t[k].j] - p[i]);
+  for (int k = 0; k < n; ++k) acc += image_rate(t[k], p);
   return acc;
 }
 

@@ -150,15 +150,15 @@ TEST(Lattice3D, DrainedWallImagesContinueLinearField)
     const double diag = diffusion_row(s.L, i, Field(om.data()), Field(one.data()), 1.0, eta2, coef.data());
     const double lap_real = apply_row(s.L, i, coef.data(), Field(p.data()));
     std::vector<ImageTerm> img;
-    const double dimg = dirichlet_row(s.L, i, s.lat.x, Field(om.data()), Field(one.data()), 1.0, eta2, s.k, 2, zw, img);
-    const double lap = lap_real + apply_images(img.data(), static_cast<int>(img.size()), i, Field(p.data()), pw);
+    const double dimg = dirichlet_row(s.L, i, s.lat.x, Field(om.data()), Field(one.data()), 1.0, eta2, s.k, 2, zw, img, pw);
+    const double lap = lap_real + apply_images(img.data(), static_cast<int>(img.size()), Field(p.data()));
     const double scale = (diag + dimg) * G * a;  // size of one term
     if (cz == 0) ASSERT_GT(dimg, 0.0) << "particle " << i;
     EXPECT_NEAR(lap / scale, 0.0, 1e-12) << "particle " << i << " layer " << cz;
     if (cz == 0) EXPECT_GT(std::fabs(lap_real) / scale, 0.05) << "truncated kernel should not see the wall";
     // uniform excess over p_w: only the images act, and they drain
     const double lu = apply_row(s.L, i, coef.data(), Field(pu.data())) +
-                      apply_images(img.data(), static_cast<int>(img.size()), i, Field(pu.data()), pw);
+                      apply_images(img.data(), static_cast<int>(img.size()), Field(pu.data()));
     EXPECT_NEAR(lu, -2.0 * 100.0 * dimg, 1e-9 * 200.0 * (diag + dimg));
     ++tested;
   }
@@ -388,13 +388,13 @@ void check_half_against_reference(int dim, int nside, int nghost, KernelType kt)
   std::vector<double> hdiag(nl, 0.0), hsum(nl, 0.0);
   for (const ImageTerm &t : himg) {
     hdiag[t.i] += t.c;
-    hsum[t.i] += t.c * (2.0 * t.pw - p[t.j] - p[t.i]);
+    hsum[t.i] += image_rate(t, p.data());
   }
   int with_images = 0;
   for (int i = 0; i < nl; ++i) {
     std::vector<ImageTerm> ref;
     const double dref = dirichlet_row(F, i, lat.x, Field(om.data()), Field(kap.data()), ss[i], eta2, k, 0, -0.4e-3, ref, pw);
-    const double sref = apply_images(ref.data(), static_cast<int>(ref.size()), i, Field(p.data()), pw);
+    const double sref = apply_images(ref.data(), static_cast<int>(ref.size()), Field(p.data()));
     EXPECT_LT(rel(hdiag[i], dref), 1e-13) << i;
     EXPECT_NEAR(hsum[i], sref, 1e-12 * (dref + 1e-300) * 1e5) << i;
     with_images += dref > 0.0;
