@@ -103,6 +103,14 @@ foreach(np 1 2)
                    FILES ${EX}/diffusion/pack_lattice.inc CHECK check_restart.py)
 endforeach()
 
+# gradient difference + drained_wall warns (and runs); with the default gradient no warning
+poresp_deck_test(NAME pp_warn_drained_wall_difference DECK warn_drained_wall.in NP 1 VARS grad=difference
+                 FILES ${EX}/diffusion/pack_lattice.inc
+                 CHECK check_warning.py CHECK_ARGS "'gradient difference' with 'drained_wall'")
+poresp_deck_test(NAME pp_warn_drained_wall_symmetric DECK warn_drained_wall.in NP 1 VARS grad=symmetric
+                 FILES ${EX}/diffusion/pack_lattice.inc
+                 CHECK check_warning.py CHECK_ARGS --absent "'gradient difference' with 'drained_wall'")
+
 # Bad input: each deck stops with an ERROR containing the expected text.
 set(ERRCHECK ${PROJECT_SOURCE_DIR}/unittest/servowall/check_error.py)
 function(pp_error name args expected)
