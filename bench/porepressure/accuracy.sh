@@ -5,7 +5,11 @@
 # error / p0 and settlement error / final settlement at T = 0.05, 0.2, 0.5) and the cost
 # (loop time per step / that of the same pack without the fix). Writes
 # bench/porepressure/ACCURACY.md (table) and bench/porepressure/accuracy_vs_cost.png (chart).
-# Usage: bench/porepressure/accuracy.sh   (env: HODS, EVERYS, NZ (50), LIGGGHTS, OUT)
+# Usage: bench/porepressure/accuracy.sh   (env: HODS, EVERYS, NZ (50), LIGGGHTS, OUT,
+#        TABLE and CHART: where the table and chart go)
+# The stability sweep of doc/fix_sp_porepressure.md (Stability) is
+#   NZ=25 HODS=1.2 EVERYS="5 40 80 160" OUT=bench/out/stability \
+#   TABLE=bench/porepressure/STABILITY.md CHART=bench/out/stability/chart.png bench/porepressure/accuracy.sh
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 source "$HERE/../bench_env.sh"
@@ -14,6 +18,8 @@ OUT=${OUT:-$REPO/bench/out/accuracy}
 HODS=${HODS:-"0.8 1.0 1.2 1.6"}
 EVERYS=${EVERYS:-"5 20"}
 NZ=${NZ:-50}
+TABLE=${TABLE:-$HERE/ACCURACY.md}
+CHART=${CHART:-$HERE/accuracy_vs_cost.png}
 perm=$(/usr/bin/python3 -c "print(3e-12 * ($NZ / 25.0) ** 2)")  # same T per step at any height
 mkdir -p "$OUT"
 # the preloaded column and its drained modulus, once (cached)
@@ -37,5 +43,5 @@ for ev in $EVERYS; do
     runs+=("$d")
   done
 done
-/usr/bin/python3 "$HERE/accuracy_report.py" "$OUT/drained" "$HERE/ACCURACY.md" "$HERE/accuracy_vs_cost.png" \
-  "NZ=$NZ HODS=\"$HODS\" EVERYS=\"$EVERYS\" bench/porepressure/accuracy.sh" "${runs[@]}"
+/usr/bin/python3 "$HERE/accuracy_report.py" "$OUT/drained" "$TABLE" "$CHART" \
+  "NZ=$NZ HODS=\"$HODS\" EVERYS=\"$EVERYS\" OUT=$OUT bench/porepressure/accuracy.sh" "${runs[@]}"

@@ -27,10 +27,15 @@ rows = []
 for d in runs:
     name = os.path.basename(d)
     hod, ev = re.match(r"h([\d.]+)_e(\d+)", name).groups()
+    with open(f"{d}/screen.txt", errors="replace") as fh:
+        err = [ln for ln in fh if ln.startswith("ERROR")]
+    if err:  # a run stopped by the fix (e.g. unstable coupling) is a result too
+        rows.append((float(hod), int(ev), None, None, None, err[0].split(" (")[0][:110]))
+        continue
     try:
         c = Case(drained, d)
         e = c.errors(d)
-    except Exception as exc:  # a failed or unstable run is a result too
+    except Exception as exc:
         rows.append((float(hod), int(ev), None, None, None, str(exc).splitlines()[0][:60]))
         continue
     cost = loop_per_step(f"{d}/log.lammps") / plain

@@ -91,9 +91,10 @@ inline double terzaghi_degree(double T, int nterms = 200)
 // it adds has a half-wavelength of about the support 2h, omega = c pi / (2h), and an
 // explicit update every N steps is a leapfrog step of N dt on it, stable while
 // N dt < 2 / omega = (4 / pi) h / c. The default coefficient 1 keeps a margin below
-// 4/pi. Measured on the Terzaghi column (h = 1.2 mm, K = 2e6 Pa, rho = 2600): stable at
-// 1.9x this limit, the first noise at 3.7x, the unstable-coupling ERROR at 7.4x. (The
-// grain-scale Rayleigh form 0.2 r sqrt(rho/K) used before was 15-30x too strict.)
+// 4/pi. Measured on the coarse Terzaghi column (h = 1.2 mm, K = 2e6 Pa, rho = 2600;
+// bench/porepressure/STABILITY.md): stable and accurate at 1.85x this limit, stopped by
+// the unstable-coupling ERROR at 3.7x and 7.4x. (The grain-scale form 0.2 r sqrt(rho/K)
+// used before was about 13x smaller, so it warned on decks that ran stable at 25x it.)
 inline double fluid_stable_dt(double h, double rho, double alpha, double Ss, double coeff = 1.0)
 {
   const double K = alpha * alpha / Ss;
