@@ -445,12 +445,40 @@ void FixSPPorePressure::setup(int vflag)
   }
   if (last_update_ < 0) last_update_ = update->ntimestep;
   apply_forces();
+  t_fix_ = 0.0;
+  nupd_run_ = 0;
+  t_run0_ = MPI_Wtime();
 }
 
 void FixSPPorePressure::post_force(int vflag)
 {
-  if (update->ntimestep % nevery_ == 0 && update->ntimestep > last_update_) update_pressure();
+  const double t0 = MPI_Wtime();
+  if (update->ntimestep % nevery_ == 0 && update->ntimestep > last_update_) {
+    update_pressure();
+    ++nupd_run_;
+  }
   apply_forces();
+  t_fix_ += MPI_Wtime() - t0;
+}
+
+// What the fluid cost in this run, measured inside the run: the fix's share of the wall
+// time (the largest over the ranks), so a user (and bench/porepressure/run.sh) sees the
+// price of the coupling next to LIGGGHTS' own timing breakdown, which books fixes under
+// "Other". A ratio inside one process is immune to the machine getting slower or faster
+// between two runs.
+void FixSPPorePressure::post_run()
+{
+  const double trun = MPI_Wtime() - t_run0_;
+  double loc[2] = {t_fix_, trun}, glob[2];
+  MPI_Allreduce(loc, glob, 2, MPI_DOUBLE, MPI_MAX, world);
+  if (glob[1] <= 0.0) return;
+  char msg[256];
+  snprintf(msg, sizeof(msg),
+           "Fix sp/porepressure: %ld pressure updates, %.4g s in the fix of %.4g s run time (%.1f%%; "
+           "%.3g ms per update incl. the per-step forces)",
+           nupd_run_, glob[0], glob[1], 100.0 * glob[0] / glob[1],
+           nupd_run_ > 0 ? 1e3 * glob[0] / nupd_run_ : 0.0);
+  log_line(msg);
 }
 
 void FixSPPorePressure::update_pressure()
@@ -514,16 +542,16 @@ void FixSPPorePressure::volumetric_strain(double dtc)
   double deps_max = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    const double lnS = std::log(s[i][COL_S]);
     double deps;
     if (strain_divergence_) {
       deps = div_[i];
       const double n = 1.0 - (1.0 - s[i][COL_N]) * std::exp(-deps);
       s[i][COL_N] = std::min(std::max(n, n_min_), n_max_);
     } else {
-      deps = -(lnS - s[i][COL_LNS]);
+      deps = -std::log(s[i][COL_S] / s[i][COL_SPREV]);
     }
-    s[i][COL_LNS] = lnS;
+    // S itself is kept (not ln S): the divergence measure needs no logarithm per atom
+    s[i][COL_SPREV] = s[i][COL_S];
     s[i][COL_EPSDOT] = (dtc > 0.0) ? deps / dtc : 0.0;
     s[i][COL_P] -= alpha_ * deps / ss_[i];
     deps_max = std::max(deps_max, std::fabs(deps));
@@ -597,7 +625,7 @@ void FixSPPorePressure::refresh_geometry(bool force_rebuild)
 }
 
 // Reference state of atoms that have none yet (first run, or inserted later):
-// S0 = S, ln S_prev = ln S, p = p_init.
+// S0 = S, S_prev = S, p = p_init.
 void FixSPPorePressure::initialize_new_atoms()
 {
   const int nlocal = atom->nlocal;
@@ -624,7 +652,7 @@ void FixSPPorePressure::initialize_new_atoms()
     if (!(mask[i] & groupbit) || s[i][COL_S0] > 0.0) continue;
     const double S = s[i][COL_S];
     s[i][COL_S0] = S;
-    s[i][COL_LNS] = std::log(S);
+    s[i][COL_SPREV] = S;
     s[i][COL_EPSDOT] = 0.0;
     s[i][COL_P] = pinit.empty() ? p_init_.value : pinit[i];
     s[i][COL_N] = n0_;
@@ -805,9 +833,11 @@ void FixSPPorePressure::compute_forces()
     // only non-periodic axes have a surface: the identity holds per bounded axis
     for (int d = 0; d < dim_; ++d)
       if (!domain->periodicity[d]) loc[0] += xu[d] * a[d];
-    const double amag = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    const double ascale = (dim_ == 3) ? std::cbrt(om) * std::cbrt(om) : std::sqrt(om);  // Omega^((d-1)/d)
-    if (amag < 0.05 * ascale) { loc[1] += s[i][COL_S]; loc[2] += 1.0; }
+    // interior: |a| < 0.05 Omega^((d-1)/d), compared in powers (no cbrt per atom):
+    // |a|^3 < 0.05^3 Omega^2 (3D), |a|^2 < 0.05^2 Omega (2D)
+    const double a2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+    const bool interior = (dim_ == 3) ? (a2 * std::sqrt(a2) < 1.25e-4 * om * om) : (a2 < 2.5e-3 * om);
+    if (interior) { loc[1] += s[i][COL_S]; loc[2] += 1.0; }
     loc[3] += vol_[i];
     smax = std::max(smax, s[i][COL_S]);
   }

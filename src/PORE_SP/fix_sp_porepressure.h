@@ -36,7 +36,7 @@ class FixSPPorePressure : public Fix {
     COL_S,           // DEM solid fraction (kernel sum) [-]
     COL_S0,          // reference solid fraction [-]; 0 = not yet initialised
     COL_KAPPA,       // mobility k/mu [m^2/(Pa s)]
-    COL_LNS,         // ln S at the last pressure update (internal, restart)
+    COL_SPREV,       // S at the last pressure update (internal, restart)
     COL_XPX, COL_XPY, COL_XPZ,  // unwrapped position at the last update (internal)
     COL_DX, COL_DY, COL_DZ,     // displacement over the last interval [m]
     NCOL
@@ -48,6 +48,7 @@ class FixSPPorePressure : public Fix {
   void init();
   void setup(int);
   void post_force(int);
+  void post_run();
   double compute_vector(int);
 
   void grow_arrays(int);
@@ -119,6 +120,10 @@ class FixSPPorePressure : public Fix {
   std::vector<double> vol_;      // solid volume of owned + ghost
   std::vector<double> S_;        // solid fraction of owned (scratch of half_geometry)
   std::vector<double> ss_;       // storage coefficient of owned
+  // cost of the fix in the current run (post_run reports it): wall time inside
+  // post_force on this rank, the run's wall time from the end of setup, updates
+  double t_fix_ = 0.0, t_run0_ = 0.0;
+  long nupd_run_ = 0;
   std::vector<double> diag_;     // diagonal of the diffusion rows (volumetric_strain -> diffuse)
   std::vector<double> div_, divacc_;  // divergence and its 16 sums per owned atom (M, B, diagonal) (scratch)
   std::vector<double> lap_;      // Laplacian sums of owned (scratch)
