@@ -194,8 +194,21 @@ inline bool invert_correction(const double M[3][3], int dim, double Lc[3][3])
 // du since the last update. The kernel cannot see a wall, so without images the pore
 // space between a wall and its first particle layer would not count (measured: the
 // first layer then under-reads its compression by about 40%). Each particle near the
-// plane gets the mirror images of itself and its neighbours, displaced as a mirror
-// moving with the wall (normal displacement 2 du - u_n).
+// plane gets the images of itself and its neighbours reflected across the plane,
+// carrying the particle's tangential displacement (a frictionless wall) and the wall's
+// normal displacement du (images attached to the wall). Neither this nor the exact
+// mirror (normal displacement 2 du - u_n, the odd continuation of u_n about du) is
+// right in both limits:
+//  - affine motion that the wall follows: the mirror is exact, attached images
+//    under-read the layers at the wall;
+//  - a wall advancing into a pack at rest: attached images read 0.59-0.73 of the swept
+//    volume on a simple-cubic lattice, h/a 1.0-1.5 (unit test WallImagesAdvancingWall
+//    prints them); the mirror, twice as much (1.2-1.5).
+// In a DEM pack the compliance at a wall sits in its contacts, nearer the second case:
+// Skempton's B in the six-wall box (test pp_skempton) is within 1.6% attached, and was
+// 17.6% high in a trial with the mirror (the fine Terzaghi column's early profile
+// 5.3% of p0 off instead of 2.2%). Hence attached. Both give zero strain for a rigid
+// translation of pack and walls (unit test WallImagesRigidTranslation).
 struct Plane {
   int axis;
   double pos;

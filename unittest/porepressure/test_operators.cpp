@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -243,6 +244,75 @@ TEST(Lattice3D, CorrectedDivergenceExactForAffineDisplacement)
   for (int i = 0; i < s.lat.size(); ++i)
     EXPECT_NEAR(corrected_divergence(s.L, i, s.lat.x, Field(s.omega.data()), uf, 3), trA, 1e-12)
         << "particle " << i;
+}
+
+// Wall images of the strain measure (`wall` keyword; sp_operators.h, Plane): attached to
+// the wall, so (1) a rigid translation of pack and walls gives zero strain everywhere,
+// reference and half-list forms alike; (2) a wall advancing into a lattice at rest is
+// read as a compression of the layers at it whose sum is a fixed share of the swept
+// volume, below 1 (attached images under-read it; mirror images, 2 du - u_n, would read
+// more than the swept volume) and well above 0 (without images nothing would be seen).
+TEST(Lattice3D, WallImagesRigidTranslation)
+{
+  Lattice lat(8, 1.0e-3, 3);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jit(-0.15e-3, 0.15e-3);
+  for (auto &x : lat.x)
+    for (int d = 0; d < 3; ++d) x[d] += jit(rng);
+  const int n = lat.size();
+  const Kernel k(KERNEL_WENDLAND_C2, 3, 1.2e-3);
+  const double b[3] = {1e-6, -2e-6, 3e-6};
+  std::vector<double> u(3 * n), xs(3 * n);
+  for (int i = 0; i < n; ++i)
+    for (int p = 0; p < 3; ++p) { xs[3 * i + p] = lat.x[i][p]; u[3 * i + p] = b[p]; }
+  const Plane pl[2] = {{2, -0.5e-3, b[2]}, {0, 7.5e-3, b[0]}};  // floor and a side wall
+  PairList F;
+  F.build(n, n, lat.x, lat.active.data(), k.support() + 0.1e-3);
+  F.update_geometry(lat.x, k);
+  HalfPairList H;
+  H.build(n, n, xs.data(), lat.active.data(), k.support() + 0.1e-3);
+  std::vector<double> S(n), om(n), ss(n, 1.0), acc(16 * n), div(n), diag(n);
+  half_geometry(H, xs.data(), k, eta2_factor() * k.h * k.h, 1.0, lat.vol.data(), S.data());
+  for (int i = 0; i < n; ++i) om[i] = lat.vol[i] / S[i];
+  half_divergence_diag(H, xs.data(), om.data(), u.data(), 3, pl, 2, k, NULL, ss.data(), acc.data(), div.data(),
+                       diag.data());
+  auto uf = [&u](int j, int p) { return u[3 * j + p]; };
+  for (int i = 0; i < n; ++i) {
+    EXPECT_NEAR(corrected_divergence(F, i, lat.x, Field(om.data()), uf, 3, pl, 2, &k), 0.0, 1e-12) << i;
+    EXPECT_NEAR(div[i], 0.0, 1e-12) << i;
+  }
+}
+
+TEST(Lattice3D, WallImagesAdvancingWall)
+{
+  const int n = 10;
+  const double a = 1.0e-3, du = 1e-7;
+  Lattice lat(n, a, 3);
+  for (double hoa : {1.0, 1.2, 1.5}) {
+    const Kernel k(KERNEL_WENDLAND_C2, 3, hoa * a);
+    PairList L;
+    L.build(lat.size(), lat.size(), lat.x, lat.active.data(), k.support() + 0.1e-3);
+    L.update_geometry(lat.x, k);
+    std::vector<double> om(lat.size());
+    for (int i = 0; i < lat.size(); ++i) om[i] = lat.vol[i] / solid_fraction(L, i, lat.vol.data(), k.W(0.0));
+    const Plane pl{2, -0.5 * a, du};  // the floor moves up by du, the lattice stays
+    auto still = [](int, int) { return 0.0; };
+    // columns away from the side faces (whose truncated kernels would mix in)
+    double sum = 0.0;
+    int cols = 0;
+    for (int c = 3; c < n - 3; ++c) ++cols;
+    for (int i = 0; i < lat.size(); ++i) {
+      const bool inner = lat.x[i][0] > 2.5 * a && lat.x[i][0] < (n - 3.5) * a && lat.x[i][1] > 2.5 * a &&
+                         lat.x[i][1] < (n - 3.5) * a;
+      const double d = corrected_divergence(L, i, lat.x, Field(om.data()), still, 3, &pl, 1, &k);
+      if (lat.x[i][2] > 3.0 * k.support()) EXPECT_EQ(d, 0.0) << i;  // beyond the images' reach
+      if (inner) sum += om[i] * d;
+    }
+    const double swept = -du * a * a * cols * cols;
+    std::printf("advancing wall, h/a %.1f: strain of the layers / swept volume = %.3f\n", hoa, sum / swept);
+    EXPECT_GT(sum / swept, 0.5) << "h/a " << hoa;
+    EXPECT_LT(sum / swept, 1.0) << "h/a " << hoa;
+  }
 }
 
 // What the fix computes (force_terms: difference gradient + surface vector) is exactly
