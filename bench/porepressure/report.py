@@ -79,11 +79,11 @@ if h:
                          "%.1f in the interior (> cutoff from the pack's bounding box)" % (cut, mall, minner))
 lines.append("")
 lines.append("Median over rounds of LIGGGHTS' `Loop time` (wall clock of the `run`, setup excluded).\n")
-lines.append("| ranks | variant | rounds | median loop [s] | particle-steps/s | cost / plain | nsub | neighbour builds |")
-lines.append("|---|---|---|---|---|---|---|---|")
+lines.append("| ranks | variant | rounds | median loop [s] | particle-steps/s | cost / plain | in-run cost | median pair [s] | nsub | neighbour builds |")
+lines.append("|---|---|---|---|---|---|---|---|---|---|")
 for np_ in sorted({k[0] for k in groups}):
     base = None
-    for mode in ("plain", "fix10", "fix1"):
+    for mode in ("plain", "fix10w", "fix10", "fix1"):
         g = groups.get((np_, mode))
         if not g:
             continue
@@ -94,12 +94,30 @@ for np_ in sorted({k[0] for k in groups}):
         ratio = "%.2f" % (med / base) if base else "-"
         nsub = ",".join(sorted({r["nsub"] for r in g}))
         nb = ",".join(sorted({r["neigh_builds"] for r in g}))
-        name = {"plain": "plain (no fix)", "fix10": "fix every 10", "fix1": "fix every 1"}[mode]
-        lines.append("| %d | %s | %d | %.3f | %.3g | %s | %s | %s |" % (np_, name, len(g), med, ps, ratio,
-                                                                     nsub if mode != "plain" else "-", nb))
+        pair = statistics.median(float(r["pair_s"]) for r in g)
+        # in-run cost: run time / (run time - time in the fix), both from the same
+        # process (the fix's post_run line), so a machine that is slower or faster from
+        # one run to the next does not enter
+        inrun = "-"
+        if mode != "plain":
+            vals = [float(r["run_s"]) / (float(r["run_s"]) - float(r["fix_s"])) for r in g
+                    if r["fix_s"] not in ("", "NA")]
+            if vals:
+                inrun = "%.2f" % statistics.median(vals)
+        name = {"plain": "plain (no fix)", "fix10w": "fix every 10, weak fluid (same DEM work)",
+                "fix10": "fix every 10", "fix1": "fix every 1"}[mode]
+        lines.append("| %d | %s | %d | %.3f | %.3g | %s | %s | %.3f | %s | %s |" % (
+            np_, name, len(g), med, ps, ratio, inrun, pair, nsub if mode != "plain" else "-", nb))
 lines.append("")
-lines.append("Target (issue): cost(fix every 10) / cost(plain) <= 1.25.\n")
-lines.append("Raw figures (`loop_s` = Loop time; `cpu_*` = /usr/bin/time of the whole process incl. start-up, "
+lines.append("`cost / plain` divides medians of separate runs; `in-run cost` is, per run, the run's wall "
+             "time over the same time minus the fix's (the fix reports both after each run), median over "
+             "rounds: it does not depend on how fast the machine was during that run.\n")
+lines.append("Target (issue): cost(fix every 10) / cost(plain) <= 1.25. The weak-fluid row is the same "
+             "computation with a fluid the skeleton cannot feel (Kf weak), so LIGGGHTS' pair time stays that "
+             "of the plain deck: its ratio is the fix's own cost; the row with Kf also carries the extra contact "
+             "work of a pack the fluid stiffens (pair column).\n")
+lines.append("Raw figures (`loop_s` = Loop time; `pair_s` = its Pair part; `fix_s`, `run_s` = the fix's "
+             "own timing line; `cpu_*` = /usr/bin/time of the whole process incl. start-up, "
              "summed over ranks; `load1` = 1-min load average before the run):\n")
 lines.append("```")
 lines.append(open(raw).read().rstrip())

@@ -5,7 +5,12 @@
 #   bench/porepressure/run.sh            # N=1000 steps, 3 rounds, ranks "1 2"
 #   N=2000 ROUNDS=5 NPS="1" bench/porepressure/run.sh
 # Env: LIGGGHTS (binary; default build/liggghts-poresp, built if missing), N, ROUNDS,
-#      NPS, OUT (default bench/out/porepressure), fix parameters N0 PERM KF HOD.
+#      NPS, OUT (default bench/out/porepressure), fix parameters N0 PERM KF HOD, and
+#      KF_WEAK for the fourth variant: every 10 with a fluid so compliant (default
+#      1e-6 Pa) that the skeleton does not feel it, so the DEM does the same contact
+#      work as the plain deck and the difference is the fix's own computation (with
+#      KF the fluid stiffens the settling pack and LIGGGHTS' pair time itself rises:
+#      see the pair column of the table).
 # Writes $OUT/raw.csv and bench/porepressure/RESULTS.md (figures part regenerated;
 # the hand-written notes after the marker line are kept).
 set -euo pipefail
@@ -15,7 +20,7 @@ OUT=${OUT:-$REPO/bench/out/porepressure}
 N=${N:-1000}
 ROUNDS=${ROUNDS:-3}
 NPS=${NPS:-"1 2"}
-N0=${N0:-0.4}; PERM=${PERM:-1e-17}; KF=${KF:-2e3}; HOD=${HOD:-1.0}
+N0=${N0:-0.4}; PERM=${PERM:-1e-17}; KF=${KF:-2e3}; HOD=${HOD:-1.0}; KF_WEAK=${KF_WEAK:-1e-6}
 mkdir -p "$OUT/runs"
 
 # --- the pack, once (cached) ---------------------------------------------------
@@ -36,33 +41,42 @@ fi
 
 # --- timing runs -----------------------------------------------------------------
 RAW=$OUT/raw.csv
-echo "np,round,mode,every,steps,atoms,loop_s,cpu_user_s,cpu_sys_s,neigh_builds,nsub,load1" > "$RAW"
-run_one() {  # np round every
-  local np=$1 r=$2 ev=$3 tag="np$1_r$2_ev$3"
-  local mode=plain; [ "$ev" -gt 0 ] && mode=fix$ev
+echo "np,round,mode,every,steps,atoms,loop_s,pair_s,fix_s,run_s,cpu_user_s,cpu_sys_s,neigh_builds,nsub,load1,Kf" > "$RAW"
+run_one() {  # np round variant (0 = plain, 1, 10, 10w = every 10 with KF_WEAK)
+  local np=$1 r=$2 ev=${3%w} tag="np$1_r$2_ev$3" kf=$KF
+  local mode=plain; [ "$ev" -gt 0 ] && mode=fix$3
+  [ "$3" != "$ev" ] && kf=$KF_WEAK
   local load1; load1=$(cut -d' ' -f1 /proc/loadavg)
   (cd "$OUT/runs" && /usr/bin/time -f "%U %S" -o "time.$tag" $MPIRUN -np "$np" stdbuf -oL "$BIN" \
       -var out "$OUT/pack" -var dir "$HERE" -var N "$N" -var every "$ev" \
-      -var n0 "$N0" -var perm "$PERM" -var Kf "$KF" -var hod "$HOD" \
+      -var n0 "$N0" -var perm "$PERM" -var Kf "$kf" -var hod "$HOD" \
       -in "$HERE/bench.in" -log "log.$tag" > "screen.$tag" 2>&1) || {
     echo "run $tag failed:"; grep -h ERROR "$OUT/runs/screen.$tag" || true; exit 1; }
   local log=$OUT/runs/log.$tag
-  local loop atoms builds nsub
+  local loop pair atoms builds nsub
   loop=$(awk '/^Loop time of/{print $4}' "$log" | tail -1)
+  pair=$(awk '/^Pair  time/{print $5}' "$log" | tail -1)
+  # the fix's own timing of this run (post_run line): seconds in the fix, run seconds
+  local fixs=NA runs=NA
+  if [ "$ev" -gt 0 ]; then
+    fixs=$(awk '/pressure updates, .* s in the fix of/{for(i=1;i<=NF;i++) if($i=="in"&&$(i+1)=="the"&&$(i+2)=="fix") print $(i-2)}' "$log" | tail -1)
+    runs=$(awk '/pressure updates, .* s in the fix of/{for(i=1;i<=NF;i++) if($i=="of"&&$(i+2)=="s"&&$(i+3)=="run") print $(i+1)}' "$log" | tail -1)
+  fi
   atoms=$(awk '/^Loop time of/{print $12}' "$log" | tail -1)
   builds=$(awk -F'= ' '/^Neighbor list builds/{print $2}' "$log" | tail -1)
   nsub=NA
   # f_pp[7] (sub-cycles of the last update) is the 9th thermo column
   [ "$ev" -gt 0 ] && nsub=$(awk '/^Loop time/{exit} f&&NF==10{v=$9} /^ *Step/{f=1} END{print v}' "$log")
   read -r cu cs < "$OUT/runs/time.$tag"
-  echo "$np,$r,$mode,$ev,$N,$atoms,$loop,$cu,$cs,$builds,$nsub,$load1" >> "$RAW"
+  [ "$ev" -eq 0 ] && kf=NA
+  echo "$np,$r,$mode,$ev,$N,$atoms,$loop,$pair,$fixs,$runs,$cu,$cs,$builds,$nsub,$load1,$kf" >> "$RAW"
   printf "np=%s round=%s %-6s loop %8.3f s  (%s atoms, load %s)\n" "$np" "$r" "$mode" "$loop" "$atoms" "$load1"
 }
 for np in $NPS; do
   for r in $(seq 1 "$ROUNDS"); do
     # rotate the order each round so no variant always runs first or last
     case $(( (r - 1) % 3 )) in
-      0) order="0 1 10" ;; 1) order="1 10 0" ;; 2) order="10 0 1" ;;
+      0) order="0 1 10 10w" ;; 1) order="1 10w 10 0" ;; 2) order="10w 10 0 1" ;;
     esac
     for ev in $order; do run_one "$np" "$r" "$ev"; done
   done
@@ -71,5 +85,5 @@ done
 # --- table -----------------------------------------------------------------------
 python3 "$HERE/report.py" "$RAW" "$HERE/RESULTS.md" \
   "N=$N ROUNDS=$ROUNDS NPS=\"$NPS\" bench/porepressure/run.sh" \
-  "n0 $N0 permeability $PERM Kf $KF h_over_d $HOD" "$OUT/runs"
+  "n0 $N0 permeability $PERM Kf $KF (weak: $KF_WEAK) h_over_d $HOD" "$OUT/runs"
 echo "wrote $HERE/RESULTS.md"
