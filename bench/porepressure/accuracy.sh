@@ -14,6 +14,7 @@ set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 source "$HERE/../bench_env.sh"
 EX=$REPO/examples/terzaghi
+OUT_GIVEN=${OUT:+OUT=$OUT }  # for the rerun line: only when not the default
 OUT=${OUT:-$REPO/bench/out/accuracy}
 HODS=${HODS:-"0.8 1.0 1.2 1.6"}
 EVERYS=${EVERYS:-"5 20"}
@@ -44,4 +45,4 @@ for ev in $EVERYS; do
   done
 done
 /usr/bin/python3 "$HERE/accuracy_report.py" "$OUT/drained" "$TABLE" "$CHART" \
-  "NZ=$NZ HODS=\"$HODS\" EVERYS=\"$EVERYS\" OUT=$OUT bench/porepressure/accuracy.sh" "${runs[@]}"
+  "NZ=$NZ HODS=\"$HODS\" EVERYS=\"$EVERYS\" ${OUT_GIVEN}bench/porepressure/accuracy.sh" "${runs[@]}"
