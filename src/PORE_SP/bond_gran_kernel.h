@@ -385,15 +385,6 @@ BG_INLINE void bond_step(const Kinematics &k, const BondConst &c, const BondPara
   }
 }
 
-// One bond step from the raw parameters (constants derived on the spot).
-inline void bond_update(const Kinematics &k, const BondGeom &g, const BondParams &p, double meff,
-                        double dt, BondState &s, BondResult &out, bool energy = true)
-{
-  BondConst c;
-  bond_prepare(p, g, meff, c);
-  bond_step(k, c, p, dt, s, out, energy);
-}
-
 }  // namespace BondGran
 
 #endif

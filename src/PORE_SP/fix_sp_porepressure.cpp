@@ -20,7 +20,6 @@
 
 #include "fix_sp_porepressure.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -313,23 +312,15 @@ void FixSPPorePressure::init()
     error->all(FLERR, "Fix sp/porepressure: dimension changed since the fix was defined");
   for (size_t k = 0; k < drained_.size(); ++k) {
     drained_[k].bit = group_bit("drained", drained_[k].group.c_str());
-    check_equal_pressure("drained", drained_[k].p);
+    check_pressure_var("drained", drained_[k].p, false);
   }
-  if (!p_init_.var.empty()) {
-    int iv = input->variable->find(const_cast<char *>(p_init_.var.c_str()));
-    if (iv < 0 || !(input->variable->atomstyle(iv) || input->variable->equalstyle(iv))) {
-      char msg[256];
-      snprintf(msg, sizeof(msg), "Fix sp/porepressure: p_init v_%s is not an atom- or equal-style variable",
-               p_init_.var.c_str());
-      error->all(FLERR, msg);
-    }
-  }
+  check_pressure_var("p_init", p_init_, true);
 
   walls_.clear();
   for (size_t k = 0; k < wall_ids_.size(); ++k) walls_.push_back(find_wall("wall", wall_ids_[k]));
   for (size_t k = 0; k < drained_walls_.size(); ++k) {
     drained_walls_[k].wall = find_wall("drained_wall", drained_walls_[k].id);
-    check_equal_pressure("drained_wall", drained_walls_[k].p);
+    check_pressure_var("drained_wall", drained_walls_[k].p, false);
   }
   if (wall_prev_.size() != walls_.size()) {
     wall_prev_.resize(walls_.size());
@@ -678,15 +669,21 @@ FixSPPorePressure::Pressure FixSPPorePressure::parse_pressure(const char *kw, co
   return p;
 }
 
-// At init: a variable given to kw must exist and be equal-style (one value for all).
-void FixSPPorePressure::check_equal_pressure(const char *kw, const Pressure &p)
+// At init: a variable given to kw must exist and be equal-style (one value for all), or
+// also atom-style where a value per particle makes sense (atom_ok: p_init).
+void FixSPPorePressure::check_pressure_var(const char *kw, const Pressure &p, bool atom_ok)
 {
   if (p.var.empty()) return;
   int iv = input->variable->find(const_cast<char *>(p.var.c_str()));
-  if (iv < 0 || !input->variable->equalstyle(iv)) {
+  const bool ok = iv >= 0 && (input->variable->equalstyle(iv) || (atom_ok && input->variable->atomstyle(iv)));
+  if (!ok) {
     char msg[256];
-    snprintf(msg, sizeof(msg), "Fix sp/porepressure: %s pressure v_%s is not an equal-style variable", kw,
-             p.var.c_str());
+    if (atom_ok)
+      snprintf(msg, sizeof(msg), "Fix sp/porepressure: %s v_%s is not an atom- or equal-style variable", kw,
+               p.var.c_str());
+    else
+      snprintf(msg, sizeof(msg), "Fix sp/porepressure: %s pressure v_%s is not an equal-style variable", kw,
+               p.var.c_str());
     error->all(FLERR, msg);
   }
 }
@@ -866,12 +863,6 @@ void FixSPPorePressure::compute_forces()
   if (dim_ == 2)
     for (int i = 0; i < nlocal; ++i) s[i][COL_FZ] = 0.0;
   ff_valid_ = false;  // apply_forces re-reads the columns
-}
-
-// Strided view of one column; memory->grow allocates the rows contiguously.
-PoreSP::Field FixSPPorePressure::column(int c) const
-{
-  return PoreSP::Field(store_ ? &store_[0][c] : NULL, NCOL);
 }
 
 // Runs every step, so it reads a contiguous copy of the force columns (a 20,000-atom
@@ -1090,11 +1081,11 @@ void FixSPPorePressure::unpack_restart(int nlocal, int nth)
 int FixSPPorePressure::size_restart(int) { return NCOL + 1; }
 int FixSPPorePressure::maxsize_restart() { return NCOL + 1; }
 
-// Global restart: the smoothing length in use, the step of the last update and the
-// parameters whose change would silently invalidate the stored state.
-// Global restart record: h, last update step, n0, every, kernel, then the number of
-// strain-measure walls and their positions at the last update (the wall images displace
-// by the wall's travel since then, so the first update after a restart needs them).
+// Global restart record: the smoothing length in use, the step of the last update, the
+// parameters whose change would silently invalidate the stored state (n0, every,
+// kernel), then the number of strain-measure walls and their positions at the last
+// update (the wall images displace by the wall's travel since then, so the first
+// update after a restart needs them).
 void FixSPPorePressure::write_restart(FILE *fp)
 {
   std::vector<double> list = {h_, static_cast<double>(last_update_), n0_, static_cast<double>(nevery_),

@@ -158,12 +158,11 @@ class FixSPPorePressure : public Fix {
   void volumetric_strain(double dtc);
   void compute_stats();
   Pressure parse_pressure(const char *kw, const char *arg);
-  void check_equal_pressure(const char *kw, const Pressure &p);
+  void check_pressure_var(const char *kw, const Pressure &p, bool atom_ok);
   double pressure_value(const Pressure &p);
   class FixSPWallServo *find_wall(const char *kw, const std::string &id);
   void stability_report();
   void log_line(const char *msg);
-  PoreSP::Field column(int c) const;
 };
 
 }  // namespace LAMMPS_NS

@@ -15,7 +15,6 @@
 #include "fix_sp_wall_servo.h"
 #include "sp_args.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

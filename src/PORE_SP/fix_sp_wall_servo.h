@@ -45,7 +45,6 @@ class FixSPWallServo : public Fix {
 
   // read access for other styles (fix sp/porepressure mirrors the wall plane)
   int axis() const { return axis_; }
-  int side() const { return side_; }
   double position() const { return xw_; }
 
  private:

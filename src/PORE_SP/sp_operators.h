@@ -220,7 +220,7 @@ inline double corrected_divergence(const PairList &L, int i, const X &x, Field o
                                    const Plane *planes = nullptr, int nplanes = 0,
                                    const Kernel *kern = nullptr)
 {
-  // accumulated as scalars (M symmetric): this is the hottest loop of the fix
+  // accumulated as scalars (M symmetric)
   double m00 = 0, m01 = 0, m02 = 0, m11 = 0, m12 = 0, m22 = 0;
   double b00 = 0, b01 = 0, b02 = 0, b10 = 0, b11 = 0, b12 = 0, b20 = 0, b21 = 0, b22 = 0;
   const double ui0 = u(i, 0), ui1 = u(i, 1), ui2 = (dim == 3) ? u(i, 2) : 0.0;
@@ -272,9 +272,13 @@ inline double corrected_divergence(const PairList &L, int i, const X &x, Field o
   return div;
 }
 
-// Both force terms of particle i in one pass (the split of the symmetric gradient below):
-// G = sum_j Omega_j (p_j - p_i) grad_i W_ij (interior gradient, difference form) and
-// the surface vector a.
+// Both force terms of particle i in one pass: G = sum_j Omega_j (p_j - p_i) grad_i W_ij
+// (interior gradient, difference form) and the surface vector
+// a_i = -2 Omega_i sum_j Omega_j grad_i W_ij: zero in the interior, the particle's outward
+// share of the body surface where the kernel is truncated. The symmetric gradient
+// splits exactly into
+//   -Omega_i G_sym,i = -Omega_i G_i + (p_i - p_ref) a_i,
+// an interior gradient term and the surface traction (p_i - p_ref) a_i.
 template <class X>
 inline void force_terms(const PairList &L, int i, const X &x, Field omega, Field p, double G[3], double a[3])
 {
@@ -298,12 +302,6 @@ inline void force_terms(const PairList &L, int i, const X &x, Field omega, Field
   a[2] *= f;
 }
 
-// Surface vector of particle i, a_i = -2 Omega_i sum_j Omega_j grad_i W_ij (computed by
-// force_terms): zero in the interior, the particle's outward share of the body surface
-// where the kernel is truncated. The symmetric gradient splits exactly into
-//   -Omega_i G_i = -Omega_i sum_j Omega_j (p_j - p_i) grad_i W_ij + (p_i - p_ref) a_i,
-// an interior gradient term and the surface traction (p_i - p_ref) a_i.
-
 // =================================================================================
 // Half-list sweeps: what the fix runs (HalfPairList, sp_pairlist.h). Each computes, for
 // all owned particles at once, the same sums as the per-particle functions above (the
@@ -313,6 +311,40 @@ inline void force_terms(const PairList &L, int i, const X &x, Field omega, Field
 // om[k], ...) of owned + ghost particles, so the pair loops gather from small dense
 // arrays instead of chasing LIGGGHTS' row pointers. Scatter goes to owned j only
 // ([first[i], mid[i])); pairs with a ghost j ([mid[i], first[i+1])) count for i only.
+
+// The pairs that can have a mirror image across the plane coordinate pos along axis
+// within R: for each owned i within R of the plane, f(i, i) (its own image), then for
+// each candidate k of i, f(i, k) and, for owned k, f(k, i) (f(a, b): the image of b in
+// a's row). For i and k on the same side the image distance is at least |d_i| + |d_k|,
+// so a pair with either end R or more from the plane is skipped.
+template <class F>
+inline void for_image_pairs(const HalfPairList &L, const double *xs, int axis, double pos, double R, F f)
+{
+  const int nl = L.nlocal;
+  for (int i = 0; i < nl; ++i) {
+    const double di = xs[3 * i + axis] - pos;
+    if (std::fabs(di) >= R) continue;
+    f(i, i);
+    for (int m = L.cfirst[i]; m < L.cfirst[i + 1]; ++m) {
+      const int k = L.cj[m];
+      const double dk = xs[3 * k + axis] - pos;
+      if (std::fabs(dk) >= R && dk * di >= 0.0) continue;
+      f(i, k);
+      if (k < nl) f(k, i);
+    }
+  }
+}
+
+// Rows 0..upto of a sweep's accumulator (width doubles each) set to zero, from the row
+// after zeroed on; zeroed is advanced. A half sweep scatters to rows k > i, so a row is
+// zeroed just ahead of its first use (L.jmax) rather than in a separate pass.
+inline void zero_rows(double *acc, int width, int &zeroed, int upto)
+{
+  for (; zeroed < upto;) {
+    ++zeroed;
+    for (int q = 0; q < width; ++q) acc[static_cast<size_t>(width) * zeroed + q] = 0.0;
+  }
+}
 
 // Geometry + solid fraction in one sweep over the candidates: keeps the pairs inside
 // the support (compacted into L.j/g/c; skin-shell pairs add exactly zero to every sum),
@@ -409,11 +441,7 @@ inline void half_div_sweep(HalfPairList &L, const double *xs, const double *om, 
   int zeroed = -1;  // acc rows 0..zeroed are initialised
   for (int i = 0; i < nl; ++i) {
     const int f = L.first[i], mm = L.mid[i], e = L.first[i + 1];
-    const int top = L.jmax[i];
-    for (; zeroed < top; ) {
-      ++zeroed;
-      for (int q = 0; q < 16; ++q) acc[16 * static_cast<size_t>(zeroed) + q] = 0.0;
-    }
+    zero_rows(acc, 16, zeroed, L.jmax[i]);
     const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
     const double omi = om[i];
     const double ki = KAPPA ? kappa[i] : 0.0;
@@ -446,10 +474,7 @@ inline void half_div_sweep(HalfPairList &L, const double *xs, const double *om, 
       }
     }
   }
-  for (; zeroed < nl - 1; ) {
-    ++zeroed;
-    for (int q = 0; q < 16; ++q) acc[16 * static_cast<size_t>(zeroed) + q] = 0.0;
-  }
+  zero_rows(acc, 16, zeroed, nl - 1);
 }
 
 // One sweep for the strain measure and the diffusion operator (both need Omega of the
@@ -494,29 +519,13 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
     if (kappa) half_div_sweep<false, true>(L, xs, om, u, kappa, acc);
     else half_div_sweep<false, false>(L, xs, om, u, kappa, acc);
   }
-  if (nplanes > 0) {
-    // wall images (see corrected_divergence): the particle's own image, then its
-    // candidate neighbours (the list at cut + skin, as the per-particle form). Only
-    // particles near a plane have images: for i and k on the same side, the image
-    // distance is at least |d_i| + |d_k|, so a pair with either end a support or more
-    // from the plane has no image term and is skipped before the call.
-    const double supp = kern.support();
-    for (int p = 0; p < nplanes; ++p) {
-      const Plane &pl = planes[p];
-      for (int i = 0; i < nl; ++i) {
-        const double di = xs[3 * i + pl.axis] - pl.pos;
-        if (std::fabs(di) >= supp) continue;
-        mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * i, u + 3 * i, om[i], pl, kern, dim, acc + 16 * i);
-        for (int m = L.cfirst[i]; m < L.cfirst[i + 1]; ++m) {
-          const int k = L.cj[m];
-          const double dk = xs[3 * k + pl.axis] - pl.pos;
-          if (std::fabs(dk) >= supp && dk * di >= 0.0) continue;
-          mirror_term(xs + 3 * i, u + 3 * i, xs + 3 * k, u + 3 * k, om[k], pl, kern, dim, acc + 16 * i);
-          if (k < nl)
-            mirror_term(xs + 3 * k, u + 3 * k, xs + 3 * i, u + 3 * i, om[i], pl, kern, dim, acc + 16 * k);
-        }
-      }
-    }
+  // wall images (see corrected_divergence): the particle's own image, then those of its
+  // candidate neighbours (the list at cut + skin, as the per-particle form)
+  for (int p = 0; p < nplanes; ++p) {
+    const Plane &pl = planes[p];
+    for_image_pairs(L, xs, pl.axis, pl.pos, kern.support(), [&](int a, int b) {
+      mirror_term(xs + 3 * a, u + 3 * a, xs + 3 * b, u + 3 * b, om[b], pl, kern, dim, acc + 16 * a);
+    });
   }
   for (int i = 0; i < nl; ++i) {
     const double *a = acc + 16 * static_cast<size_t>(i);
@@ -584,21 +593,7 @@ inline void half_dirichlet_images(const HalfPairList &L, const double *xs, const
     const double c = om[b] * harmonic(kappa[a], kappa[b]) * laplacian_weight(kern.dWdr(r) / r, r2, eta2) / Ss[a];
     if (c != 0.0) out.push_back(ImageTerm{a, b, c, pw});
   };
-  // only pairs with both ends within R of the plane can have an image term (the image
-  // distance is at least |d_i| + |d_k| for particles on the same side)
-  const int nl = L.nlocal;
-  for (int i = 0; i < nl; ++i) {
-    const double di = xs[3 * i + axis] - pos;
-    if (std::fabs(di) >= R) continue;
-    term(i, i);
-    for (int m = L.cfirst[i]; m < L.cfirst[i + 1]; ++m) {
-      const int k = L.cj[m];
-      const double dk = xs[3 * k + axis] - pos;
-      if (std::fabs(dk) >= R && dk * di >= 0.0) continue;
-      term(i, k);
-      if (k < nl) term(k, i);
-    }
-  }
+  for_image_pairs(L, xs, axis, pos, R, term);
 }
 
 // force_terms for all owned particles, into ga[6 i ..] = {G (3), a (3)}:
@@ -612,10 +607,7 @@ inline void half_force_terms(const HalfPairList &L, const double *xs, const doub
   const double *gg = L.g.data();
   int zeroed = -1;  // rows 0..zeroed initialised (as in half_div_sweep)
   for (int i = 0; i < nl; ++i) {
-    for (; zeroed < L.jmax[i]; ) {
-      ++zeroed;
-      for (int q = 0; q < 6; ++q) ga[6 * static_cast<size_t>(zeroed) + q] = 0.0;
-    }
+    zero_rows(ga, 6, zeroed, L.jmax[i]);
     const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
     const double pi = p[i], omi = om[i];
     double *gi = ga + 6 * static_cast<size_t>(i);
@@ -636,10 +628,7 @@ inline void half_force_terms(const HalfPairList &L, const double *xs, const doub
       }
     }
   }
-  for (; zeroed < nl - 1; ) {
-    ++zeroed;
-    for (int q = 0; q < 6; ++q) ga[6 * static_cast<size_t>(zeroed) + q] = 0.0;
-  }
+  zero_rows(ga, 6, zeroed, nl - 1);
   for (int i = 0; i < nl; ++i) {
     const double f = -2.0 * om[i];
     double *gi = ga + 6 * static_cast<size_t>(i);

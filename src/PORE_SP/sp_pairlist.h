@@ -26,6 +26,66 @@
 
 namespace PoreSP {
 
+// Cells of edge >= cut over the bounding box of n points (pos(i, d): coordinate d of
+// point i), so that the 3 x 3 x 3 block of cells around a point's cell holds every
+// point closer than cut. Shared by both list builds below.
+struct CellGrid {
+  int nb[3];
+  double lo[3], inv[3];
+
+  template <class P>
+  void init(int n, const P &pos, double cut)
+  {
+    double hi[3];
+    for (int d = 0; d < 3; ++d) lo[d] = hi[d] = pos(0, d);
+    for (int i = 1; i < n; ++i)
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::min(lo[d], pos(i, d));
+        hi[d] = std::max(hi[d], pos(i, d));
+      }
+    for (int d = 0; d < 3; ++d) {
+      // cap the cell count so that a very sparse set (free fragments far apart)
+      // cannot ask for an absurd number of empty cells
+      const long cnt = static_cast<long>((hi[d] - lo[d]) / cut) + 1;
+      nb[d] = static_cast<int>(std::min<long>(cnt, 1024));
+      double edge = (hi[d] - lo[d]) / nb[d];
+      if (edge < cut) edge = cut;  // cells at least cut wide: 27 cells suffice
+      inv[d] = 1.0 / edge;
+    }
+  }
+  long ncell() const { return static_cast<long>(nb[0]) * nb[1] * nb[2]; }
+  template <class P>
+  long cell_of(const P &pos, int i) const
+  {
+    int c[3];
+    for (int d = 0; d < 3; ++d) {
+      c[d] = static_cast<int>((pos(i, d) - lo[d]) * inv[d]);
+      if (c[d] >= nb[d]) c[d] = nb[d] - 1;
+      if (c[d] < 0) c[d] = 0;
+    }
+    return (static_cast<long>(c[2]) * nb[1] + c[1]) * nb[0] + c[0];
+  }
+  // f(c) for each cell c of the block around cell id, z outermost, x innermost
+  template <class F>
+  void for_block(long id, F f) const
+  {
+    const int cx = id % nb[0], cy = (id / nb[0]) % nb[1], cz = id / (static_cast<long>(nb[0]) * nb[1]);
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int z = cz + dz;
+      if (z < 0 || z >= nb[2]) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int y = cy + dy;
+        if (y < 0 || y >= nb[1]) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int xx = cx + dx;
+          if (xx < 0 || xx >= nb[0]) continue;
+          f((static_cast<long>(z) * nb[1] + y) * nb[0] + xx);
+        }
+      }
+    }
+  }
+};
+
 struct PairList {
   int nlocal = 0;
   std::vector<int> first;   // pairs of owned i: [first[i], first[i+1])
@@ -46,38 +106,13 @@ struct PairList {
     first.assign(n_local + 1, 0);
     j.clear();
     if (n_all == 0) return;
-    double lo[3], hi[3];
-    for (int d = 0; d < 3; ++d) { lo[d] = x[0][d]; hi[d] = x[0][d]; }
-    for (int i = 1; i < n_all; ++i)
-      for (int d = 0; d < 3; ++d) {
-        lo[d] = std::min(lo[d], x[i][d]);
-        hi[d] = std::max(hi[d], x[i][d]);
-      }
-    int nb[3];
-    for (int d = 0; d < 3; ++d) {
-      // cap the cell count so that a very sparse set (free fragments far apart)
-      // cannot ask for an absurd number of empty cells
-      double span = hi[d] - lo[d];
-      long n = static_cast<long>(span / cut) + 1;
-      nb[d] = static_cast<int>(std::min<long>(n, 1024));
-    }
-    double inv[3];
-    for (int d = 0; d < 3; ++d) {
-      double edge = (hi[d] - lo[d]) / nb[d];
-      if (edge < cut) edge = cut;  // cells at least cut wide: 27 cells suffice
-      inv[d] = 1.0 / edge;
-    }
-    const long ncell = static_cast<long>(nb[0]) * nb[1] * nb[2];
-    std::vector<int> head(ncell, -1), next(n_all, -1), cell(n_all);
+    auto coord = [&x](int i, int d) { return x[i][d]; };
+    CellGrid grid;
+    grid.init(n_all, coord, cut);
+    std::vector<int> head(grid.ncell(), -1), next(n_all, -1), cell(n_all);
     for (int i = n_all - 1; i >= 0; --i) {
       if (!active[i]) { cell[i] = -1; continue; }
-      int c[3];
-      for (int d = 0; d < 3; ++d) {
-        c[d] = static_cast<int>((x[i][d] - lo[d]) * inv[d]);
-        if (c[d] >= nb[d]) c[d] = nb[d] - 1;
-        if (c[d] < 0) c[d] = 0;
-      }
-      long id = (static_cast<long>(c[2]) * nb[1] + c[1]) * nb[0] + c[0];
+      const long id = grid.cell_of(coord, i);
       cell[i] = static_cast<int>(id);
       next[i] = head[id];
       head[id] = i;
@@ -86,25 +121,13 @@ struct PairList {
     for (int i = 0; i < n_local; ++i) {
       first[i] = static_cast<int>(j.size());
       if (!active[i]) continue;
-      long id = cell[i];
-      int cx = id % nb[0], cy = (id / nb[0]) % nb[1], cz = id / (static_cast<long>(nb[0]) * nb[1]);
-      for (int dz = -1; dz <= 1; ++dz) {
-        int z = cz + dz;
-        if (z < 0 || z >= nb[2]) continue;
-        for (int dy = -1; dy <= 1; ++dy) {
-          int y = cy + dy;
-          if (y < 0 || y >= nb[1]) continue;
-          for (int dx = -1; dx <= 1; ++dx) {
-            int xx = cx + dx;
-            if (xx < 0 || xx >= nb[0]) continue;
-            for (int k = head[(static_cast<long>(z) * nb[1] + y) * nb[0] + xx]; k >= 0; k = next[k]) {
-              if (k == i) continue;
-              double ddx = x[i][0] - x[k][0], ddy = x[i][1] - x[k][1], ddz = x[i][2] - x[k][2];
-              if (ddx * ddx + ddy * ddy + ddz * ddz < cut2) j.push_back(k);
-            }
-          }
+      grid.for_block(cell[i], [&](long c) {
+        for (int k = head[c]; k >= 0; k = next[k]) {
+          if (k == i) continue;
+          double ddx = x[i][0] - x[k][0], ddy = x[i][1] - x[k][1], ddz = x[i][2] - x[k][2];
+          if (ddx * ddx + ddy * ddy + ddz * ddz < cut2) j.push_back(k);
         }
-      }
+      });
     }
     first[n_local] = static_cast<int>(j.size());
     w.resize(j.size());
@@ -165,7 +188,7 @@ struct HalfPairList {
   size_t size() const { return j.size(); }
   size_t candidates() const { return cj.size(); }
 
-  // Cells as in PairList::build (counting-sorted); xs is a contiguous copy x[3 k + d] of the
+  // CellGrid cells, points counting-sorted by cell; xs is a contiguous copy x[3 k + d] of the
   // n_all points (owned first, then ghosts).
   void build(int n_local, int n_all, const double *xs, const int *active, double cut)
   {
@@ -177,35 +200,16 @@ struct HalfPairList {
     jmax.assign(n_local, 0);
     j.clear();
     if (n_all == 0) return;
-    double lo[3], hi[3];
-    for (int d = 0; d < 3; ++d) { lo[d] = xs[d]; hi[d] = xs[d]; }
-    for (int i = 1; i < n_all; ++i)
-      for (int d = 0; d < 3; ++d) {
-        lo[d] = std::min(lo[d], xs[3 * i + d]);
-        hi[d] = std::max(hi[d], xs[3 * i + d]);
-      }
-    int nb[3];
-    double inv[3];
-    for (int d = 0; d < 3; ++d) {
-      const long n = static_cast<long>((hi[d] - lo[d]) / cut) + 1;
-      nb[d] = static_cast<int>(std::min<long>(n, 1024));
-      double edge = (hi[d] - lo[d]) / nb[d];
-      if (edge < cut) edge = cut;
-      inv[d] = 1.0 / edge;
-    }
+    auto coord = [xs](int i, int d) { return xs[3 * i + d]; };
+    CellGrid grid;
+    grid.init(n_all, coord, cut);
     // counting sort of the active points by cell: each cell's points contiguous, in
     // ascending index, with their positions alongside (no linked-list pointer chase)
-    const long ncell = static_cast<long>(nb[0]) * nb[1] * nb[2];
+    const long ncell = grid.ncell();
     std::vector<int> cell(n_all), cstart(ncell + 1, 0);
     for (int i = 0; i < n_all; ++i) {
       if (!active[i]) { cell[i] = -1; continue; }
-      int cc[3];
-      for (int d = 0; d < 3; ++d) {
-        cc[d] = static_cast<int>((xs[3 * i + d] - lo[d]) * inv[d]);
-        if (cc[d] >= nb[d]) cc[d] = nb[d] - 1;
-        if (cc[d] < 0) cc[d] = 0;
-      }
-      const long id = (static_cast<long>(cc[2]) * nb[1] + cc[1]) * nb[0] + cc[0];
+      const long id = grid.cell_of(coord, i);
       cell[i] = static_cast<int>(id);
       cstart[id + 1]++;
     }
@@ -227,36 +231,23 @@ struct HalfPairList {
     for (int i = 0; i < n_local; ++i) {
       cfirst[i] = static_cast<int>(cj.size());
       if (!active[i]) continue;
-      const long id = cell[i];
-      const int cx = id % nb[0], cy = (id / nb[0]) % nb[1], cz = id / (static_cast<long>(nb[0]) * nb[1]);
       const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
       ghosts.clear();
-      for (int dz = -1; dz <= 1; ++dz) {
-        const int z = cz + dz;
-        if (z < 0 || z >= nb[2]) continue;
-        for (int dy = -1; dy <= 1; ++dy) {
-          const int y = cy + dy;
-          if (y < 0 || y >= nb[1]) continue;
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int xx = cx + dx;
-            if (xx < 0 || xx >= nb[0]) continue;
-            const long c = (static_cast<long>(z) * nb[1] + y) * nb[0] + xx;
-            // half: only k > i (owned-owned once; ghosts, k >= n_local, always)
-            int q = cur[c];
-            const int e = cstart[c + 1];
-            while (q < e && order[q] <= i) ++q;
-            cur[c] = q;
-            for (; q < e; ++q) {
-              const double ddx = xi - pos[3 * q], ddy = yi - pos[3 * q + 1], ddz = zi - pos[3 * q + 2];
-              if (ddx * ddx + ddy * ddy + ddz * ddz < cut2) {
-                const int k = order[q];
-                if (k < n_local) cj.push_back(k);
-                else ghosts.push_back(k);
-              }
-            }
+      grid.for_block(cell[i], [&](long c) {
+        // half: only k > i (owned-owned once; ghosts, k >= n_local, always)
+        int q = cur[c];
+        const int e = cstart[c + 1];
+        while (q < e && order[q] <= i) ++q;
+        cur[c] = q;
+        for (; q < e; ++q) {
+          const double ddx = xi - pos[3 * q], ddy = yi - pos[3 * q + 1], ddz = zi - pos[3 * q + 2];
+          if (ddx * ddx + ddy * ddy + ddz * ddz < cut2) {
+            const int k = order[q];
+            if (k < n_local) cj.push_back(k);
+            else ghosts.push_back(k);
           }
         }
-      }
+      });
       // owned j (< n_local) first, then ghosts (see mid)
       cj.insert(cj.end(), ghosts.begin(), ghosts.end());
     }
