@@ -111,6 +111,12 @@ poresp_deck_test(NAME pp_warn_drained_wall_symmetric DECK warn_drained_wall.in N
                  FILES ${EX}/diffusion/pack_lattice.inc
                  CHECK check_warning.py CHECK_ARGS --absent "'gradient difference' with 'drained_wall'")
 
+# the cost line after each run: once per run on any number of ranks, the right update count
+foreach(np 1 2)
+  poresp_deck_test(NAME pp_cost_line_np${np} DECK cost_line.in NP ${np}
+                   FILES ${EX}/diffusion/pack_lattice.inc CHECK check_cost_line.py CHECK_ARGS 3 2)
+endforeach()
+
 # Bad input: each deck stops with an ERROR containing the expected text.
 set(ERRCHECK ${PROJECT_SOURCE_DIR}/unittest/servowall/check_error.py)
 function(pp_error name args expected)
