@@ -79,11 +79,11 @@ if h:
                          "%.1f in the interior (> cutoff from the pack's bounding box)" % (cut, mall, minner))
 lines.append("")
 lines.append("Median over rounds of LIGGGHTS' `Loop time` (wall clock of the `run`, setup excluded).\n")
-lines.append("| ranks | variant | rounds | median loop [s] | particle-steps/s | cost / plain | in-run cost | median pair [s] | nsub | neighbour builds |")
-lines.append("|---|---|---|---|---|---|---|---|---|---|")
+lines.append("| ranks | variant | rounds | median loop [s] | particle-steps/s | cost / plain | in-run cost | median pair [s] | nsub | neighbour builds | geometry refreshes |")
+lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
 for np_ in sorted({k[0] for k in groups}):
     base = None
-    for mode in ("plain", "fix10w", "fix10", "fix1"):
+    for mode in ("plain", "fix10w", "fix10", "fix10gw", "fix10g", "fix1"):
         g = groups.get((np_, mode))
         if not g:
             continue
@@ -104,10 +104,13 @@ for np_ in sorted({k[0] for k in groups}):
                     if r["fix_s"] not in ("", "NA")]
             if vals:
                 inrun = "%.2f" % statistics.median(vals)
+        gt = g[0].get("gtol", "0")
         name = {"plain": "plain (no fix)", "fix10w": "fix every 10, weak fluid (same DEM work)",
-                "fix10": "fix every 10", "fix1": "fix every 1"}[mode]
-        lines.append("| %d | %s | %d | %.3f | %.3g | %s | %s | %.3f | %s | %s |" % (
-            np_, name, len(g), med, ps, ratio, inrun, pair, nsub if mode != "plain" else "-", nb))
+                "fix10": "fix every 10", "fix10gw": "fix every 10, geometry_tol %s, weak fluid" % gt,
+                "fix10g": "fix every 10, geometry_tol %s" % gt, "fix1": "fix every 1"}[mode]
+        refr = "/".join(r.get("refreshes", "NA") for r in g) if "g" in mode else "-"
+        lines.append("| %d | %s | %d | %.3f | %.3g | %s | %s | %.3f | %s | %s | %s |" % (
+            np_, name, len(g), med, ps, ratio, inrun, pair, nsub if mode != "plain" else "-", nb, refr))
 lines.append("")
 lines.append("`cost / plain` divides medians of separate runs; `in-run cost` is, per run, the run's wall "
              "time over the same time minus the fix's (the fix reports both after each run), median over "
@@ -115,7 +118,9 @@ lines.append("`cost / plain` divides medians of separate runs; `in-run cost` is,
 lines.append("Target (issue): cost(fix every 10) / cost(plain) <= 1.25. The weak-fluid row is the same "
              "computation with a fluid the skeleton cannot feel (Kf weak), so LIGGGHTS' pair time stays that "
              "of the plain deck: its ratio is the fix's own cost; the row with Kf also carries the extra contact "
-             "work of a pack the fluid stiffens (pair column).\n")
+             "work of a pack the fluid stiffens (pair column). The geometry_tol rows keep the pair geometry "
+             "between refreshes (doc: geometry_tol); refreshes = updates that rebuilt it, one figure "
+             "per round (of N/10 updates).\n")
 lines.append("Raw figures (`loop_s` = Loop time; `pair_s` = its Pair part; `fix_s`, `run_s` = the fix's "
              "own timing line; `cpu_*` = /usr/bin/time of the whole process incl. start-up, "
              "summed over ranks; `load1` = 1-min load average before the run):\n")

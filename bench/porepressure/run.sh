@@ -6,11 +6,12 @@
 #   N=2000 ROUNDS=5 NPS="1" bench/porepressure/run.sh
 # Env: LIGGGHTS (binary; default build/liggghts-poresp, built if missing), N, ROUNDS,
 #      NPS, OUT (default bench/out/porepressure), fix parameters N0 PERM KF HOD, and
-#      KF_WEAK for the fourth variant: every 10 with a fluid so compliant (default
+#      KF_WEAK for the variants *w: every 10 with a fluid so compliant (default
 #      1e-6 Pa) that the skeleton does not feel it, so the DEM does the same contact
 #      work as the plain deck and the difference is the fix's own computation (with
 #      KF the fluid stiffens the settling pack and LIGGGHTS' pair time itself rises:
-#      see the pair column of the table).
+#      see the pair column of the table); GTOL (default 0.05) for the variants *g:
+#      every 10 with geometry_tol GTOL (frozen geometry between refreshes).
 # Writes $OUT/raw.csv and bench/porepressure/RESULTS.md (figures part regenerated;
 # the hand-written notes after the marker line are kept).
 set -euo pipefail
@@ -21,6 +22,7 @@ N=${N:-1000}
 ROUNDS=${ROUNDS:-3}
 NPS=${NPS:-"1 2"}
 N0=${N0:-0.4}; PERM=${PERM:-1e-17}; KF=${KF:-2e3}; HOD=${HOD:-1.0}; KF_WEAK=${KF_WEAK:-1e-6}
+GTOL=${GTOL:-0.05}
 mkdir -p "$OUT/runs"
 
 # --- the pack, once (cached) ---------------------------------------------------
@@ -41,15 +43,16 @@ fi
 
 # --- timing runs -----------------------------------------------------------------
 RAW=$OUT/raw.csv
-echo "np,round,mode,every,steps,atoms,loop_s,pair_s,fix_s,run_s,cpu_user_s,cpu_sys_s,neigh_builds,nsub,load1,Kf" > "$RAW"
-run_one() {  # np round variant (0 = plain, 1, 10, 10w = every 10 with KF_WEAK)
-  local np=$1 r=$2 ev=${3%w} tag="np$1_r$2_ev$3" kf=$KF
+echo "np,round,mode,every,steps,atoms,loop_s,pair_s,fix_s,run_s,cpu_user_s,cpu_sys_s,neigh_builds,nsub,load1,Kf,gtol,refreshes" > "$RAW"
+run_one() {  # np round variant: 0 = plain, 1, 10; suffix g = with GTOL, w = with KF_WEAK
+  local np=$1 r=$2 ev=${3%%[a-z]*} tag="np$1_r$2_ev$3" kf=$KF gtol=0
   local mode=plain; [ "$ev" -gt 0 ] && mode=fix$3
-  [ "$3" != "$ev" ] && kf=$KF_WEAK
+  case $3 in *w*) kf=$KF_WEAK ;; esac
+  case $3 in *g*) gtol=$GTOL ;; esac
   local load1; load1=$(cut -d' ' -f1 /proc/loadavg)
   (cd "$OUT/runs" && /usr/bin/time -f "%U %S" -o "time.$tag" $MPIRUN -np "$np" stdbuf -oL "$BIN" \
       -var out "$OUT/pack" -var dir "$HERE" -var N "$N" -var every "$ev" \
-      -var n0 "$N0" -var perm "$PERM" -var Kf "$kf" -var hod "$HOD" \
+      -var n0 "$N0" -var perm "$PERM" -var Kf "$kf" -var hod "$HOD" -var gtol "$gtol" \
       -in "$HERE/bench.in" -log "log.$tag" > "screen.$tag" 2>&1) || {
     echo "run $tag failed:"; grep -h ERROR "$OUT/runs/screen.$tag" || true; exit 1; }
   local log=$OUT/runs/log.$tag
@@ -69,14 +72,17 @@ run_one() {  # np round variant (0 = plain, 1, 10, 10w = every 10 with KF_WEAK)
   [ "$ev" -gt 0 ] && nsub=$(awk '/^Loop time/{exit} f&&NF==10{v=$9} /^ *Step/{f=1} END{print v}' "$log")
   read -r cu cs < "$OUT/runs/time.$tag"
   [ "$ev" -eq 0 ] && kf=NA
-  echo "$np,$r,$mode,$ev,$N,$atoms,$loop,$pair,$fixs,$runs,$cu,$cs,$builds,$nsub,$load1,$kf" >> "$RAW"
+  # the fix's refresh line (geometry_tol > 0): refreshing updates of the run
+  local refr=NA
+  [ "$gtol" != 0 ] && refr=$(awk '/geometry refreshed at/{print $6}' "$log" | tail -1)
+  echo "$np,$r,$mode,$ev,$N,$atoms,$loop,$pair,$fixs,$runs,$cu,$cs,$builds,$nsub,$load1,$kf,$gtol,$refr" >> "$RAW"
   printf "np=%s round=%s %-6s loop %8.3f s  (%s atoms, load %s)\n" "$np" "$r" "$mode" "$loop" "$atoms" "$load1"
 }
 for np in $NPS; do
   for r in $(seq 1 "$ROUNDS"); do
     # rotate the order each round so no variant always runs first or last
     case $(( (r - 1) % 3 )) in
-      0) order="0 1 10 10w" ;; 1) order="1 10w 10 0" ;; 2) order="10w 10 0 1" ;;
+      0) order="0 1 10 10w 10g 10gw" ;; 1) order="10gw 1 10w 10 0 10g" ;; 2) order="10g 10w 10gw 10 0 1" ;;
     esac
     for ev in $order; do run_one "$np" "$r" "$ev"; done
   done
@@ -85,5 +91,5 @@ done
 # --- table -----------------------------------------------------------------------
 python3 "$HERE/report.py" "$RAW" "$HERE/RESULTS.md" \
   "N=$N ROUNDS=$ROUNDS NPS=\"$NPS\" bench/porepressure/run.sh" \
-  "n0 $N0 permeability $PERM Kf $KF (weak: $KF_WEAK) h_over_d $HOD" "$OUT/runs"
+  "n0 $N0 permeability $PERM Kf $KF (weak: $KF_WEAK) h_over_d $HOD [geometry_tol $GTOL]" "$OUT/runs"
 echo "wrote $HERE/RESULTS.md"

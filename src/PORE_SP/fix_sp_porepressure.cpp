@@ -48,7 +48,8 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-enum { STAGE_OMEGA_KAPPA = 0, STAGE_P = 1, STAGE_DISP = 2 };
+// STAGE_U: the displacement since the frozen reference (u_ only, no per-atom column)
+enum { STAGE_OMEGA_KAPPA = 0, STAGE_P = 1, STAGE_DISP = 2, STAGE_U = 3 };
 const int NSTATS = 10;
 }
 
@@ -63,11 +64,12 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       Ks_(std::numeric_limits<double>::infinity()), kozeny_(0),
       p_ref_(0.0), p_cav_(-std::numeric_limits<double>::infinity()),
       p_init_{0.0, std::string()}, symmetric_gradient_(1), strain_divergence_(1), surface_auto_(1),
-      surface_scale_(1.0), nevery_(1), substep_safety_(0.9), max_substeps_(1.0e4),
+      surface_scale_(1.0), nevery_(1), geometry_tol_(0.0), substep_safety_(0.9), max_substeps_(1.0e4),
       h_(0.0), eta2_(0.0), dim_(3), h_fixed_(false),
       store_(NULL), last_update_(-1), forces_valid_(false), list_lastcall_(-1),
       list_valid_(false), comm_stage_(STAGE_P), last_nsub_(0), last_dt_limit_(0.0),
-      stats_step_(-1), last_surface_scale_(1.0), dt_fluid_(0.0), ff_valid_(false), ff_lastcall_(-1),
+      stats_step_(-1), last_surface_scale_(1.0), dt_fluid_(0.0), ref_valid_(false), need_refresh_(false),
+      frozen_now_(false), ref_nlocal_(-1), ref_nall_(-1), ff_valid_(false), ff_lastcall_(-1),
       ff_n_(-1)
 {
   if (!atom->radius_flag || !atom->rmass_flag)
@@ -178,6 +180,12 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       need(1);
       nevery_ = positive_int(kw, arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(kw, "geometry_tol") == 0) {
+      need(1);
+      geometry_tol_ = number(kw, arg[iarg + 1]);
+      if (geometry_tol_ < 0.0)
+        error->all(FLERR, "Fix sp/porepressure: geometry_tol must be >= 0 (0: new geometry at every update)");
+      iarg += 2;
     } else if (strcmp(kw, "gradient") == 0) {
       need(1);
       if (strcmp(arg[iarg + 1], "symmetric") == 0) symmetric_gradient_ = 1;
@@ -226,6 +234,9 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
     error->all(FLERR, "Fix sp/porepressure: cavitation pressure must not exceed p_ref");
   if (n0_ < n_min_ || n0_ > n_max_)
     error->all(FLERR, "Fix sp/porepressure: n0 lies outside porosity_clamp");
+  if (geometry_tol_ > 0.0 && !strain_divergence_)
+    error->all(FLERR, "Fix sp/porepressure: geometry_tol needs strain divergence (strain solid_fraction "
+                      "reads the kernel sums at every update)");
 
   dim_ = domain->dimension;
   restart_global = 1;
@@ -427,6 +438,9 @@ void FixSPPorePressure::stability_report()
 void FixSPPorePressure::setup(int vflag)
 {
   ff_valid_ = false;
+  // setup recomputes the geometry for the forces but keeps no reference state (atoms
+  // may have been added, moved or read from a restart): the first update refreshes
+  ref_valid_ = false;
   refresh_geometry(true);
   initialize_new_atoms();
   if (!forces_valid_) {
@@ -438,6 +452,7 @@ void FixSPPorePressure::setup(int vflag)
   apply_forces();
   t_fix_ = 0.0;
   nupd_run_ = 0;
+  nrefresh_run_ = 0;
   t_run0_ = MPI_Wtime();
 }
 
@@ -470,13 +485,25 @@ void FixSPPorePressure::post_run()
            nupd_run_, glob[0], glob[1], 100.0 * glob[0] / glob[1],
            nupd_run_ > 0 ? 1e3 * glob[0] / nupd_run_ : 0.0);
   log_line(msg);
+  if (geometry_tol_ > 0.0) {
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: geometry refreshed at %ld of %ld updates (geometry_tol %g; largest "
+             "relative displacement at the last frozen update %.3g h)",
+             nrefresh_run_, nupd_run_, geometry_tol_, last_rel_);
+    log_line(msg);
+  }
 }
+
 
 void FixSPPorePressure::update_pressure()
 {
   const double dtc = (update->ntimestep - last_update_) * update->dt;
-  refresh_geometry(false);
-  initialize_new_atoms();
+  frozen_now_ = geometry_frozen();
+  if (!frozen_now_) {
+    refresh_geometry(false);
+    initialize_new_atoms();
+    if (geometry_tol_ > 0.0) ++nrefresh_run_;
+  }
 
   volumetric_strain(dtc);
   enforce_pressure_bounds();
@@ -485,9 +512,40 @@ void FixSPPorePressure::update_pressure()
   // 5. force
   forward(STAGE_P);
   compute_forces();
-  check_finite();
+  check_finite(frozen_now_ ? nonfinite_ : -1);
   last_update_ = update->ntimestep;
+  if (geometry_tol_ > 0.0 && !frozen_now_) {
+    // this update's geometry is the new reference (volumetric_strain kept L_i, the
+    // diagonal sums and the wall images; compute_forces the surface vectors)
+    ref_valid_ = true;
+    need_refresh_ = false;
+    ref_nlocal_ = atom->nlocal;
+    ref_nall_ = atom->nlocal + atom->nghost;
+    Dprev_.assign(atom->nlocal, 0.0);
+    aref_.resize(3 * static_cast<size_t>(atom->nlocal));
+    for (int i = 0; i < atom->nlocal; ++i)
+      for (int d = 0; d < 3; ++d) aref_[3 * i + d] = gradsurf_[6 * i + 3 + d];
+    dwall_ref_.resize(drained_walls_.size());
+    for (size_t k = 0; k < drained_walls_.size(); ++k) dwall_ref_[k] = drained_walls_[k].wall->position();
+  }
+  frozen_now_ = false;
 }
+
+// Whether this update can run on the frozen geometry: a reference is in place, no pair
+// of neighbours has moved tol h relative to each other since, the host has not rebuilt
+// its lists (atoms migrate and ghosts are renumbered only then) and no atom is new.
+bool FixSPPorePressure::geometry_frozen()
+{
+  if (!(geometry_tol_ > 0.0) || !ref_valid_ || need_refresh_ || neighbor->lastcall != list_lastcall_)
+    return false;
+  // atoms are inserted or deleted at steps where the host rebuilds (caught above); a
+  // changed count without a rebuild is caught here, on any rank
+  int change = (atom->nlocal != ref_nlocal_ || atom->nlocal + atom->nghost != ref_nall_) ? 1 : 0;
+  int any = 0;
+  MPI_Allreduce(&change, &any, 1, MPI_INT, MPI_MAX, world);
+  return !any;
+}
+
 
 // 2. Volumetric strain increment over the interval, porosity and volumetric source
 // dp = -(alpha / S_s) d(eps_v). Two measures (keyword strain):
@@ -499,40 +557,93 @@ void FixSPPorePressure::update_pressure()
 void FixSPPorePressure::volumetric_strain(double dtc)
 {
   double **s = store_;
-  const int nlocal = atom->nlocal;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const int *mask = atom->mask;
   double **x = atom->x;
   if (strain_divergence_) {
+    if (frozen_now_) u_.resize(3 * static_cast<size_t>(nall));
+    // with no periodic axis every image flag is 0: the unwrapped position is x itself
+    const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
     for (int i = 0; i < nlocal; ++i) {
-      if (!(mask[i] & groupbit)) continue;
-      double xu[3];
-      domain->unmap(x[i], atom->image[i], xu);
+      if (!(mask[i] & groupbit)) {
+        if (frozen_now_) u_[3 * i] = u_[3 * i + 1] = u_[3 * i + 2] = 0.0;
+        continue;
+      }
+      double xu[3] = {x[i][0], x[i][1], x[i][2]};
+      if (periodic) domain->unmap(x[i], atom->image[i], xu);
       for (int d = 0; d < 3; ++d) {
         s[i][COL_DX + d] = xu[d] - s[i][COL_XPX + d];
         s[i][COL_XPX + d] = xu[d];
       }
+      // since the reference: atoms are wrapped back into a periodic box only when the
+      // host rebuilds its lists, which ends the frozen geometry, so x - x_ref is continuous
+      if (frozen_now_)
+        for (int d = 0; d < 3; ++d) u_[3 * i + d] = x[i][d] - xs_[3 * i + d];
     }
-    forward(STAGE_DISP);
+    forward(frozen_now_ ? STAGE_U : STAGE_DISP);
   }
   std::vector<PoreSP::Plane> planes(walls_.size());
+  std::vector<double> du_ref(walls_.size());
   for (size_t k = 0; k < walls_.size(); ++k) {
     planes[k].axis = walls_[k]->axis();
     planes[k].pos = walls_[k]->position();
     planes[k].du = planes[k].pos - wall_prev_[k];
     wall_prev_[k] = planes[k].pos;
+    if (frozen_now_) du_ref[k] = planes[k].pos - wall_ref_[k];
   }
-  // one sweep: the corrected divergence and, for diffuse(), the diagonal of the
-  // diffusion rows (times kappa_ij first, when the permeability varies)
   div_.resize(nlocal);
   diag_.resize(nlocal);
-  divacc_.resize(strain_divergence_ ? 16 * static_cast<size_t>(nlocal) : 0);
-  PoreSP::half_divergence_diag(pairs_, xs_.data(), om_.data(), u_.data(), dim_, planes.data(),
-                               static_cast<int>(planes.size()), kernel_, kozeny_ ? kap_.data() : NULL,
-                               ss_.data(), divacc_.data(), strain_divergence_ ? div_.data() : NULL,
-                               diag_.data());
+  if (frozen_now_) {
+    // the divergence of the displacement since the reference, on the reference
+    // geometry; the interval's strain is its change since the last update
+    divacc_.resize(6 * static_cast<size_t>(nlocal));
+    const double mx = PoreSP::frozen_divergence(pairs_, pv_.data(), om_.data(), u_.data(), dim_, fimg_.data(),
+                                                fimg_.size(), planes.data(), du_ref.data(), Lsym_.data(),
+                                                divacc_.data(), div_.data());
+    for (int i = 0; i < nlocal; ++i) {
+      const double D = div_[i];
+      div_[i] = D - Dprev_[i];
+      Dprev_[i] = D;
+    }
+    double mxall = 0.0;
+    MPI_Allreduce(&mx, &mxall, 1, MPI_DOUBLE, MPI_MAX, world);
+    last_rel_ = std::sqrt(mxall) / h_;
+    if (last_rel_ > geometry_tol_) need_refresh_ = true;
+  } else {
+    // one sweep: the corrected divergence and, for diffuse(), the diagonal of the
+    // diffusion rows (times kappa_ij first, when the permeability varies); with
+    // geometry_tol also the reference state the frozen updates read
+    const bool keep = geometry_tol_ > 0.0;
+    if (keep) {
+      Lsym_.resize(6 * static_cast<size_t>(nlocal));
+      diagsum_.resize(nlocal);
+    }
+    divacc_.resize(strain_divergence_ ? 16 * static_cast<size_t>(nlocal) : 0);
+    PoreSP::half_divergence_diag(pairs_, xs_.data(), om_.data(), u_.data(), dim_, planes.data(),
+                                 static_cast<int>(planes.size()), kernel_, kozeny_ ? kap_.data() : NULL,
+                                 ss_.data(), divacc_.data(), strain_divergence_ ? div_.data() : NULL,
+                                 diag_.data(), keep ? Lsym_.data() : NULL, keep ? diagsum_.data() : NULL);
+    if (keep) {
+      fimg_.clear();
+      PoreSP::frozen_images(pairs_, xs_.data(), om_.data(), planes.data(), static_cast<int>(planes.size()),
+                            kernel_, dim_, fimg_);
+      wall_ref_.resize(walls_.size());
+      for (size_t k = 0; k < walls_.size(); ++k) wall_ref_[k] = planes[k].pos;
+    }
+  }
   double deps_max = 0.0;
+  if (frozen_now_) ss_.assign(nlocal, 0.0);
   for (int i = 0; i < nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
+    if (!(mask[i] & groupbit)) {
+      if (frozen_now_) diag_[i] = 0.0;
+      continue;
+    }
+    if (frozen_now_) {
+      // S_s from the porosity before this interval's strain (as refresh_geometry does),
+      // and the diffusion diagonal with it, in the pass that reads the row anyway
+      ss_[i] = PoreSP::storage(s[i][COL_N], Kf_, alpha_, Ks_);
+      diag_[i] = diagsum_[i] / ss_[i];
+    }
     double deps;
     if (strain_divergence_) {
       deps = div_[i];
@@ -595,7 +706,8 @@ void FixSPPorePressure::refresh_geometry(bool force_rebuild)
   const double kc = k0_ / mu_;
   S_.resize(nlocal);
   PoreSP::half_geometry(pairs_, xs_.data(), kernel_, eta2_, kozeny_ ? 1.0 : PoreSP::harmonic(kc, kc),
-                        vol_.data(), S_.data());
+                        vol_.data(), S_.data(), geometry_tol_ > 0.0 ? &pv_ : NULL,
+                        geometry_tol_ > 0.0 ? &pw_ : NULL);
   ss_.assign(nlocal, 0.0);
   double **s = store_;
   for (int i = 0; i < nlocal; ++i) {
@@ -744,7 +856,8 @@ void FixSPPorePressure::diffuse(double dt_total)
   img_.clear();
   for (size_t k = 0; k < drained_walls_.size(); ++k)
     PoreSP::half_dirichlet_images(pairs_, xs_.data(), om_.data(), kap_.data(), ss_.data(), eta2_, kernel_,
-                                  drained_walls_[k].wall->axis(), drained_walls_[k].wall->position(),
+                                  drained_walls_[k].wall->axis(),
+                                  frozen_now_ ? dwall_ref_[k] : drained_walls_[k].wall->position(),
                                   pressure_value(drained_walls_[k].p), img_);
   for (size_t t = 0; t < img_.size(); ++t) diag_[img_[t].i] += img_[t].c;
   // row diagonals: computed with the strain sweep (volumetric_strain)
@@ -810,6 +923,35 @@ void FixSPPorePressure::compute_forces()
   const int *mask = atom->mask;
   double **x = atom->x;
   double **s = store_;
+  if (frozen_now_) {
+    // the interior gradient on the reference geometry, the surface vectors to first
+    // order in the displacement since the reference (u_, from volumetric_strain), their
+    // scale c that of the reference (sp_operators.h: frozen_force_terms)
+    PoreSP::frozen_force_terms(pairs_, pv_.data(), pw_.data(), om_.data(), p_.data(), u_.data(), aref_.data(),
+                               gradsurf_.data());
+    // one pass over the rows: the force columns, apply_forces' contiguous copy and the
+    // count for check_finite
+    const double c = symmetric_gradient_ ? last_surface_scale_ : 0.0;
+    ff_.resize(3 * static_cast<size_t>(nlocal));
+    int bad = 0;
+    for (int i = 0; i < nlocal; ++i) {
+      double F[3] = {0.0, 0.0, 0.0};
+      if (mask[i] & groupbit) {
+        const double *G = &gradsurf_[6 * i], *a = G + 3;
+        const double om = s[i][COL_OMEGA], p = s[i][COL_P], dp = c * (p - p_ref_);
+        F[0] = -om * G[0] + dp * a[0];
+        F[1] = -om * G[1] + dp * a[1];
+        F[2] = (dim_ == 3) ? -om * G[2] + dp * a[2] : 0.0;
+        if (!(std::isfinite(p) && std::isfinite(F[0]) && std::isfinite(F[1]) && std::isfinite(F[2]))) ++bad;
+      }
+      for (int d = 0; d < 3; ++d) s[i][COL_FX + d] = ff_[3 * i + d] = F[d];
+    }
+    ff_lastcall_ = neighbor->lastcall;
+    ff_n_ = nlocal;
+    ff_valid_ = true;
+    nonfinite_ = bad;
+    return;
+  }
   // interior gradient (difference form) and surface vector of all owned particles
   gradsurf_.resize(6 * static_cast<size_t>(nlocal));
   PoreSP::half_force_terms(pairs_, xs_.data(), om_.data(), p_.data(), gradsurf_.data());
@@ -883,6 +1025,13 @@ void FixSPPorePressure::apply_forces()
     ff_valid_ = true;
   }
   const double *ff = ff_.data();
+  if (igroup == 0 && nlocal > 0) {
+    // group all: LIGGGHTS' f rows are one contiguous block, so one flat loop the
+    // compiler vectorises (this runs every DEM step)
+    double *fl = &f[0][0];
+    for (size_t k = 0; k < 3 * static_cast<size_t>(nlocal); ++k) fl[k] += ff[k];
+    return;
+  }
   for (int i = 0; i < nlocal; ++i)
     if (mask[i] & groupbit) {
       f[i][0] += ff[3 * i];
@@ -892,14 +1041,17 @@ void FixSPPorePressure::apply_forces()
 }
 
 // Never a silent NaN: stop with the likely cause.
-void FixSPPorePressure::check_finite()
+// bad >= 0: the count of this rank is known already (compute_forces on the frozen geometry)
+void FixSPPorePressure::check_finite(int bad)
 {
-  int bad = 0;
-  for (int i = 0; i < atom->nlocal; ++i)
-    if ((atom->mask[i] & groupbit) &&
-        !(std::isfinite(store_[i][COL_P]) && std::isfinite(store_[i][COL_FX]) &&
-          std::isfinite(store_[i][COL_FY]) && std::isfinite(store_[i][COL_FZ])))
-      bad++;
+  if (bad < 0) {
+    bad = 0;
+    for (int i = 0; i < atom->nlocal; ++i)
+      if ((atom->mask[i] & groupbit) &&
+          !(std::isfinite(store_[i][COL_P]) && std::isfinite(store_[i][COL_FX]) &&
+            std::isfinite(store_[i][COL_FY]) && std::isfinite(store_[i][COL_FZ])))
+        bad++;
+  }
   int badall = 0;
   MPI_Allreduce(&bad, &badall, 1, MPI_INT, MPI_SUM, world);
   if (badall) {
@@ -922,6 +1074,8 @@ void FixSPPorePressure::forward(int stage)
     om_.resize(nall);
     kap_.resize(nall);
     for (int i = 0; i < nlocal; ++i) { om_[i] = s[i][COL_OMEGA]; kap_[i] = s[i][COL_KAPPA]; }
+  } else if (stage == STAGE_U) {
+    // u_ holds the owned values already (volumetric_strain)
   } else if (stage == STAGE_DISP) {
     u_.resize(3 * static_cast<size_t>(nall));
     for (int i = 0; i < nlocal; ++i)
@@ -949,11 +1103,15 @@ int FixSPPorePressure::pack_comm(int n, int *list, double *buf, int pbc_flag, in
       buf[m++] = store_[list[k]][COL_DY];
       buf[m++] = store_[list[k]][COL_DZ];
     }
+  } else if (comm_stage_ == STAGE_U) {
+    // list holds owned atoms and ghosts received in earlier swaps: u_ has both
+    for (int k = 0; k < n; ++k)
+      for (int d = 0; d < 3; ++d) buf[m++] = u_[3 * static_cast<size_t>(list[k]) + d];
   } else {
     for (int k = 0; k < n; ++k) buf[m++] = store_[list[k]][COL_P];
   }
   // LIGGGHTS 3.8 (LAMMPS 2013) expects the number of values *per atom* here
-  return (comm_stage_ == STAGE_OMEGA_KAPPA) ? 2 : (comm_stage_ == STAGE_DISP ? 3 : 1);
+  return (comm_stage_ == STAGE_OMEGA_KAPPA) ? 2 : ((comm_stage_ == STAGE_DISP || comm_stage_ == STAGE_U) ? 3 : 1);
 }
 
 void FixSPPorePressure::unpack_comm(int n, int first, double *buf)
@@ -970,6 +1128,9 @@ void FixSPPorePressure::unpack_comm(int n, int first, double *buf)
       store_[i][COL_DY] = u_[3 * i + 1] = buf[m++];
       store_[i][COL_DZ] = u_[3 * i + 2] = buf[m++];
     }
+  } else if (comm_stage_ == STAGE_U) {
+    for (int i = first; i < first + n; ++i)
+      for (int d = 0; d < 3; ++d) u_[3 * static_cast<size_t>(i) + d] = buf[m++];
   } else {
     for (int i = first; i < first + n; ++i) store_[i][COL_P] = p_[i] = buf[m++];
   }

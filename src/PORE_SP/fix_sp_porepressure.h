@@ -86,6 +86,7 @@ class FixSPPorePressure : public Fix {
   int surface_auto_;             // 1: surface traction normalised (see compute_forces)
   double surface_scale_;         // fixed scale when !surface_auto_
   int nevery_;
+  double geometry_tol_;          // frozen geometry: refresh when neighbours moved tol h apart (0: every update)
   double substep_safety_;
   double max_substeps_;
   struct Drained { std::string group; int bit; Pressure p; };
@@ -136,6 +137,25 @@ class FixSPPorePressure : public Fix {
   double stats_[10];
   double last_surface_scale_;
   double dt_fluid_;              // undrained stability limit of the DEM step x every [s]
+  // frozen geometry (geometry_tol > 0, see sp_operators.h): the reference state kept
+  // between refreshes. xs_, om_, kap_, the pair list's g and c, gradsurf_'s surface
+  // vectors (updated to first order) and last_surface_scale_ are those of the reference
+  // configuration.
+  bool ref_valid_;               // a reference is in place (false after setup: the next update refreshes)
+  bool need_refresh_;            // neighbours moved more than tol h apart at the last update
+  bool frozen_now_;              // the update in progress runs on the frozen geometry
+  int ref_nlocal_, ref_nall_;
+  std::vector<double> Lsym_;     // correction L_i (6 per owned atom)
+  std::vector<double> pv_;       // grad_i W_ij per pair of the compacted list (3 per pair)
+  std::vector<double> pw_;       // g'/(r g^2) per pair (first-order update of the surface vectors)
+  std::vector<double> aref_;     // surface vectors a_i at the reference (3 per owned atom)
+  std::vector<double> diagsum_;  // sum_j Omega_j c_ij of the diffusion rows (before / S_s)
+  std::vector<double> Dprev_;    // D_i(U) at the last update
+  std::vector<PoreSP::FrozenImage> fimg_;  // wall images of the strain measure
+  std::vector<double> wall_ref_, dwall_ref_;  // wall / drained-wall positions at the reference
+  long nrefresh_run_ = 0;        // refreshing updates in the current run (post_run line)
+  double last_rel_ = 0.0;        // largest relative displacement / h at the last frozen update
+  int nonfinite_ = 0;            // non-finite p or force on this rank (frozen compute_forces)
   std::vector<double> ff_;       // contiguous copy of the fluid force columns (apply_forces)
   bool ff_valid_;
   bigint ff_lastcall_;
@@ -150,10 +170,11 @@ class FixSPPorePressure : public Fix {
   void initialize_new_atoms();
   void diffuse(double dt_total);
   void compute_forces();
+  bool geometry_frozen();
   void apply_forces();
   void enforce_pressure_bounds();
   void forward(int stage);
-  void check_finite();
+  void check_finite(int bad = -1);
   void update_pressure();
   void volumetric_strain(double dtc);
   void compute_stats();

@@ -88,6 +88,24 @@ struct Kernel {
     g = (r > 0.0) ? dWdr(r) / r : 0.0;
   }
 
+  // d/dr (W'(r)/r), for r in (0, 2h) (the frozen geometry's first-order update of the
+  // surface vectors, sp_operators.h). Wendland: g = -5 sigma a^3 / h^2, a = 1 - q/2, so
+  // g' = 7.5 sigma a^2 / h^3. Cubic: g' = 2.25 sigma / h^3 for q < 1; for q >= 1,
+  // g = -0.75 sigma b^2 / (h r), b = 2 - q, g' = 0.75 sigma b (q + 2) / (h^3 q^2).
+  double dgdr(double r) const
+  {
+    const double q = r * inv_h;
+    if (q >= 2.0) return 0.0;
+    const double h3 = inv_h * inv_h * inv_h;
+    if (type == KERNEL_WENDLAND_C2) {
+      const double a = 1.0 - 0.5 * q;
+      return 7.5 * sigma * a * a * h3;
+    }
+    if (q < 1.0) return 2.25 * sigma * h3;
+    const double b = 2.0 - q;
+    return 0.75 * sigma * b * (q + 2.0) * h3 / (q * q);
+  }
+
   double dWdr(double r) const
   {
     const double q = r * inv_h;

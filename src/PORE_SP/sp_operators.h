@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "sp_pairlist.h"
 #include "sp_poro.h"
@@ -349,8 +350,13 @@ inline void zero_rows(double *acc, int width, int &zeroed, int upto)
 // Geometry + solid fraction in one sweep over the candidates: keeps the pairs inside
 // the support (compacted into L.j/g/c; skin-shell pairs add exactly zero to every sum),
 // stores g = W'/r and c = cscale * lap_ij, and S_i = V_i W(0) + sum_j V_j W_ij.
+// With pv (frozen geometry, see below) also grad_i W_ij = g (x_i - x_j), 3 per pair:
+// the frozen sweeps read them instead of gathering positions (measured 15-20% faster
+// on the bench pack, for 24 bytes per pair); and in pw, g'(r) / (r g^2), so that a
+// change dr of x_i - x_j changes v = g r by g dr + pw (v . dr) v (frozen_force_terms).
 inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern, double eta2,
-                          double cscale, const double *vol, double *S)
+                          double cscale, const double *vol, double *S, std::vector<double> *pv = nullptr,
+                          std::vector<double> *pw = nullptr)
 {
   const int nl = L.nlocal;
   const double cut2 = kern.support() * kern.support();
@@ -358,6 +364,9 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
   for (int i = 0; i < nl; ++i) S[i] = vol[i] * W0;
   int *jj = L.j.data();
   double *gg = L.g.data(), *cc = L.c.data();
+  if (pv) pv->resize(3 * L.cj.size());
+  if (pw) pw->resize(L.cj.size());
+  double *vv = pv ? pv->data() : nullptr, *ww = pw ? pw->data() : nullptr;
   int n = 0;
   for (int i = 0; i < nl; ++i) {
     L.first[i] = n;
@@ -369,10 +378,17 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= cut2) return false;
       double g;
-      kern.eval_g(std::sqrt(r2), w, g);
+      const double r = std::sqrt(r2);
+      kern.eval_g(r, w, g);
       jj[n] = k;
       gg[n] = g;
       cc[n] = cscale * laplacian_weight(g, r2, eta2);
+      if (vv) {
+        vv[3 * static_cast<size_t>(n)] = g * dx;
+        vv[3 * static_cast<size_t>(n) + 1] = g * dy;
+        vv[3 * static_cast<size_t>(n) + 2] = g * dz;
+      }
+      if (ww) ww[n] = (r > 0.0 && g != 0.0) ? kern.dgdr(r) / (r * g * g) : 0.0;
       ++n;
       si += vol[k] * w;
       return true;
@@ -488,7 +504,7 @@ inline void half_div_sweep(HalfPairList &L, const double *xs, const double *om, 
 inline void half_divergence_diag(HalfPairList &L, const double *xs, const double *om, const double *u,
                                  int dim, const Plane *planes, int nplanes, const Kernel &kern,
                                  const double *kappa, const double *Ss, double *acc, double *div,
-                                 double *diag)
+                                 double *diag, double *Lsym = nullptr, double *diagsum = nullptr)
 {
   const int nl = L.nlocal;
   if (!div) {
@@ -530,6 +546,7 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
   for (int i = 0; i < nl; ++i) {
     const double *a = acc + 16 * static_cast<size_t>(i);
     diag[i] = a[15] / Ss[i];
+    if (diagsum) diagsum[i] = a[15];
     // a[0..5]: upper triangle of M = -sum Omega g r (x) r (T held the negated terms)
     const double M[3][3] = {{a[0], a[1], a[2]}, {a[1], a[3], a[4]}, {a[2], a[4], a[5]}};
     const double B[3][3] = {{a[6], a[7], a[8]}, {a[9], a[10], a[11]}, {a[12], a[13], a[14]}};
@@ -539,6 +556,13 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
     for (int p = 0; p < dim; ++p)
       for (int q = 0; q < dim; ++q) d += B[p][q] * Lc[q][p];
     div[i] = d;
+    if (Lsym) {
+      // L = M^-1 of a symmetric M is symmetric to the last bit (the cofactors are the
+      // same products), so 6 entries keep it
+      double *l = Lsym + 6 * static_cast<size_t>(i);
+      l[0] = Lc[0][0]; l[1] = Lc[0][1]; l[2] = Lc[0][2];
+      l[3] = Lc[1][1]; l[4] = Lc[1][2]; l[5] = Lc[2][2];
+    }
   }
 }
 
@@ -633,6 +657,184 @@ inline void half_force_terms(const HalfPairList &L, const double *xs, const doub
     const double f = -2.0 * om[i];
     double *gi = ga + 6 * static_cast<size_t>(i);
     gi[3] *= f; gi[4] *= f; gi[5] *= f;
+  }
+}
+
+// =================================================================================
+// Frozen geometry (fix keyword geometry_tol). Between two refreshes the fix keeps the
+// pair geometry of a reference configuration x_ref: r_ij and g_ij, c_ij, Omega, the
+// correction L_i = M_i^-1 and the surface vectors. On that geometry the corrected
+// divergence is linear in the displacement U since x_ref,
+//   D_i(U) = tr(L_i B_i(U)),   B_i(U) = sum_j Omega_j (U_j - U_i) (x) grad_i W_ij,
+// and still exact for any affine U (B = A M on the same geometry, so tr(L B) = tr A),
+// so the strain of one interval is D_i(U now) - D_i(U at the last update). What is
+// lost is the change of the kernel sums themselves while neighbours move relative to
+// each other; the fix bounds it by refreshing once the largest relative displacement
+// |U_j - U_i| of two neighbours (or of a particle and a wall image) exceeds tol h.
+// A rigid motion of the whole pack moves nothing relative and needs no refresh.
+
+// A wall image pair of the strain measure on the reference geometry: in row i, the
+// image of j across plane `plane`, with av = Omega_j (W'(r)/r) r, r = x_i - x_j' (the
+// vector mirror_term multiplies by the displacement difference).
+struct FrozenImage {
+  int i, j, plane;
+  double av[3];
+};
+
+template <class Out>
+inline void frozen_images(const HalfPairList &L, const double *xs, const double *om, const Plane *planes,
+                          int nplanes, const Kernel &kern, int dim, Out &out)
+{
+  const double supp = kern.support();
+  for (int p = 0; p < nplanes; ++p) {
+    const Plane &pl = planes[p];
+    for_image_pairs(L, xs, pl.axis, pl.pos, supp, [&](int a, int b) {
+      const double *xa = xs + 3 * a, *xb = xs + 3 * b;
+      if (std::fabs(xa[pl.axis] - pl.pos) >= supp) return;
+      double xm[3] = {xb[0], xb[1], xb[2]};
+      xm[pl.axis] = 2.0 * pl.pos - xm[pl.axis];
+      const double r0 = xa[0] - xm[0], r1 = xa[1] - xm[1], r2 = (dim == 3) ? xa[2] - xm[2] : 0.0;
+      const double rr = r0 * r0 + r1 * r1 + r2 * r2;
+      if (rr >= supp * supp || rr <= 0.0) return;
+      const double rn = std::sqrt(rr);
+      const double w = om[b] * kern.dWdr(rn) / rn;
+      out.push_back(FrozenImage{a, b, p, {w * r0, w * r1, w * r2}});
+    });
+  }
+}
+
+// Pair loop of frozen_divergence: per atom the 6 sums of the symmetric part of B,
+// {B00, B11, B22, B01 + B10, B02 + B20, B12 + B21} (tr(L B) needs no more, L being
+// symmetric). Returns max |U_k - U_i|^2 over the pairs. (The surface vectors' change
+// needs the same U_k - U_i, but joined to this loop it ran 12% slower than in
+// frozen_force_terms: too many sums for the registers.)
+template <bool D3>
+inline double frozen_div_sweep(const HalfPairList &L, const double *v, const double *om, const double *U,
+                               double *acc)
+{
+  const int nl = L.nlocal;
+  const int *jj = L.j.data();
+  int zeroed = -1;
+  double mx = 0.0;
+  for (int i = 0; i < nl; ++i) {
+    const int f = L.first[i], mm = L.mid[i], e = L.first[i + 1];
+    zero_rows(acc, 6, zeroed, L.jmax[i]);
+    const double omi = om[i];
+    const double ui0 = U[3 * i], ui1 = U[3 * i + 1], ui2 = D3 ? U[3 * i + 2] : 0.0;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0, s5 = 0.0;
+    for (int m = f; m < e; ++m) {
+      const int k = jj[m];
+      const double *vm = v + 3 * static_cast<size_t>(m);
+      const double v0 = vm[0], v1 = vm[1], v2 = D3 ? vm[2] : 0.0;
+      const double d0 = U[3 * k] - ui0, d1 = U[3 * k + 1] - ui1, d2 = D3 ? U[3 * k + 2] - ui2 : 0.0;
+      const double t0 = d0 * v0, t1 = d1 * v1, t2 = d2 * v2, t3 = d0 * v1 + d1 * v0, t4 = d0 * v2 + d2 * v0,
+                   t5 = d1 * v2 + d2 * v1;
+      const double w = om[k];
+      s0 += w * t0; s1 += w * t1; s2 += w * t2; s3 += w * t3; s4 += w * t4; s5 += w * t5;
+      if (m < mm) {
+        double *ak = acc + 6 * static_cast<size_t>(k);
+        ak[0] += omi * t0; ak[1] += omi * t1; ak[2] += omi * t2;
+        ak[3] += omi * t3; ak[4] += omi * t4; ak[5] += omi * t5;
+      }
+      // a compare, not std::fmax: fmax's NaN rules make it a library call in the hot loop
+      const double rel = d0 * d0 + d1 * d1 + d2 * d2;
+      mx = (rel > mx) ? rel : mx;
+    }
+    double *ai = acc + 6 * static_cast<size_t>(i);
+    ai[0] += s0; ai[1] += s1; ai[2] += s2; ai[3] += s3; ai[4] += s4; ai[5] += s5;
+  }
+  zero_rows(acc, 6, zeroed, nl - 1);
+  return mx;
+}
+
+// D[i] = D_i(U) on the frozen geometry (see above): v the pair vectors of half_geometry
+// (pv), U the displacement since x_ref of owned + ghost atoms (3 per atom), du[p] the normal displacement of plane p since
+// x_ref, img the wall images of frozen_images, Lsym the 6 entries {L00, L01, L02, L11,
+// L12, L22} per owned atom (half_divergence_diag at the refresh), acc scratch of 6 per
+// owned atom. Returns the largest squared relative displacement of a pair or image.
+inline double frozen_divergence(const HalfPairList &L, const double *v, const double *om, const double *U,
+                                int dim, const FrozenImage *img, size_t nimg, const Plane *planes,
+                                const double *du, const double *Lsym, double *acc, double *D)
+{
+  const int nl = L.nlocal;
+  double mx = (dim == 3) ? frozen_div_sweep<true>(L, v, om, U, acc) : frozen_div_sweep<false>(L, v, om, U, acc);
+  for (size_t t = 0; t < nimg; ++t) {
+    const FrozenImage &im = img[t];
+    const int ax = planes[im.plane].axis;
+    double um[3] = {U[3 * im.j], U[3 * im.j + 1], (dim == 3) ? U[3 * im.j + 2] : 0.0};
+    um[ax] = du[im.plane];
+    const double d0 = um[0] - U[3 * im.i], d1 = um[1] - U[3 * im.i + 1],
+                 d2 = (dim == 3) ? um[2] - U[3 * im.i + 2] : 0.0;
+    const double *v = im.av;
+    double *a = acc + 6 * static_cast<size_t>(im.i);
+    a[0] += d0 * v[0]; a[1] += d1 * v[1]; a[2] += d2 * v[2];
+    a[3] += d0 * v[1] + d1 * v[0]; a[4] += d0 * v[2] + d2 * v[0]; a[5] += d1 * v[2] + d2 * v[1];
+    const double rel = d0 * d0 + d1 * d1 + d2 * d2;
+    mx = (rel > mx) ? rel : mx;
+  }
+  for (int i = 0; i < nl; ++i) {
+    const double *s = acc + 6 * static_cast<size_t>(i), *l = Lsym + 6 * static_cast<size_t>(i);
+    D[i] = s[0] * l[0] + s[1] * l[3] + s[2] * l[5] + s[3] * l[1] + s[4] * l[2] + s[5] * l[4];
+  }
+  return mx;
+}
+
+// The force terms on the frozen geometry, into ga[6 i ..]: G_i = sum_j Omega_j (p_j -
+// p_i) v_ij (interior gradient, as half_force_terms, from the reference pair vectors v)
+// and the surface vector a_i to first order in the displacement U since the reference:
+//   a_i = a_i,ref - 2 Omega_i sum_j Omega_j dv_ij,  dv = g dr + pw (v . dr) v,
+// dr = U_i - U_j (pv, pw of half_geometry), with a_ref in aref[3 i ..]. Why a is not
+// simply frozen: it multiplies the full excess pressure p_i - p_ref, so the small change
+// of the kernel sums while neighbours move is a sizeable force; held constant and then
+// reset at each refresh, it kicked the pack in steps (measured in the sealed box of
+// pp_skempton: kinetic energy 20-40 times that of the run with a new geometry every
+// update, LIGGGHTS rebuilt its lists 79 instead of 21 times). Updated to first order,
+// the step at a refresh is second order in the relative displacement (unit test
+// Frozen.SurfaceVectorsFirstOrder) and the box behaves as with a new geometry. The
+// interior gradient multiplies pressure differences only and stays frozen.
+inline void frozen_force_terms(const HalfPairList &L, const double *v, const double *pw, const double *om,
+                               const double *p, const double *U, const double *aref, double *ga)
+{
+  const int nl = L.nlocal;
+  const int *jj = L.j.data();
+  const double *gg = L.g.data();
+  int zeroed = -1;
+  for (int i = 0; i < nl; ++i) {
+    zero_rows(ga, 6, zeroed, L.jmax[i]);
+    const double pi = p[i], omi = om[i];
+    const double ui0 = U[3 * i], ui1 = U[3 * i + 1], ui2 = U[3 * i + 2];
+    double g0 = 0.0, g1 = 0.0, g2 = 0.0, s0 = 0.0, s1 = 0.0, s2 = 0.0;
+    const int mm = L.mid[i], e = L.first[i + 1];
+    for (int m = L.first[i]; m < e; ++m) {
+      const int k = jj[m];
+      const double *vm = v + 3 * static_cast<size_t>(m);
+      const double v0 = vm[0], v1 = vm[1], v2 = vm[2];
+      const double dp = p[k] - pi;
+      const double t0 = v0 * dp, t1 = v1 * dp, t2 = v2 * dp;
+      const double r0 = ui0 - U[3 * k], r1 = ui1 - U[3 * k + 1], r2 = ui2 - U[3 * k + 2];
+      const double g = gg[m], c = pw[m] * (v0 * r0 + v1 * r1 + v2 * r2);
+      const double d0 = g * r0 + c * v0, d1 = g * r1 + c * v1, d2 = g * r2 + c * v2;
+      const double w = om[k];
+      g0 += w * t0; g1 += w * t1; g2 += w * t2;
+      s0 += w * d0; s1 += w * d1; s2 += w * d2;
+      if (m < mm) {
+        double *gk = ga + 6 * static_cast<size_t>(k);
+        gk[0] += omi * t0; gk[1] += omi * t1; gk[2] += omi * t2;
+        gk[3] -= omi * d0; gk[4] -= omi * d1; gk[5] -= omi * d2;
+      }
+    }
+    double *gi = ga + 6 * static_cast<size_t>(i);
+    gi[0] += g0; gi[1] += g1; gi[2] += g2;
+    gi[3] += s0; gi[4] += s1; gi[5] += s2;
+  }
+  zero_rows(ga, 6, zeroed, nl - 1);
+  for (int i = 0; i < nl; ++i) {
+    const double f = -2.0 * om[i];
+    double *gi = ga + 6 * static_cast<size_t>(i);
+    const double *a0 = aref + 3 * static_cast<size_t>(i);
+    gi[3] = a0[0] + f * gi[3];
+    gi[4] = a0[1] + f * gi[4];
+    gi[5] = a0[2] + f * gi[5];
   }
 }
 

@@ -142,6 +142,8 @@ pp_error(cav "n0 0.1 permeability 1e-15 cavitation 1e5" "cavitation pressure mus
 pp_error(pinit_var "n0 0.1 permeability 1e-15 p_init v_nosuch" "p_init v_nosuch is not")
 pp_error(drained_var "n0 0.1 permeability 1e-15 drained all v_vx" "drained pressure v_vx is not an equal-style")
 pp_error(strain "n0 0.1 permeability 1e-15 strain foo" "strain must be divergence or solid_fraction")
+pp_error(gtol_neg "n0 0.1 permeability 1e-15 geometry_tol -0.1" "geometry_tol must be >= 0")
+pp_error(gtol_strain "n0 0.1 permeability 1e-15 geometry_tol 0.05 strain solid_fraction" "geometry_tol needs strain divergence")
 pp_error(wall "n0 0.1 permeability 1e-15 wall m1" "wall 'm1' is not a fix sp/wall/servo")
 pp_error(drained_wall "n0 0.1 permeability 1e-15 drained_wall m1 0" "drained_wall 'm1' is not a fix sp/wall/servo")
 pp_error(drained_wall_value "n0 0.1 permeability 1e-15 drained_wall m1" "keyword 'drained_wall' needs 2 value")
@@ -154,6 +156,29 @@ poresp_deck_test(NAME pp_terzaghi_np2 DECK ${EX}/terzaghi/load.in NP 2 VARS coup
                  FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep/oedo.restart
                  CHECK compare_terzaghi.py CHECK_ARGS ${CASES}/pp_terzaghi)
 set_tests_properties(pp_terzaghi_np2 PROPERTIES FIXTURES_REQUIRED "oedo_pack;terzaghi_np1")
+
+# Frozen geometry (geometry_tol 0.05): the Terzaghi column within 1% of the run with a new
+# geometry at every update (pp_terzaghi), the same on 2 ranks within 1% of 1 rank, the
+# fine column within the specification's 3% (profile and settlement), and Skempton's B
+# in the six-wall box (wall images on the frozen geometry) within 3%.
+poresp_deck_test(NAME pp_terzaghi_frozen DECK ${EX}/terzaghi/load.in VARS coupled=1 nrun=12000 gtol=0.05
+                 FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep/oedo.restart
+                 CHECK compare_terzaghi.py CHECK_ARGS ${CASES}/pp_terzaghi)
+set_tests_properties(pp_terzaghi_frozen PROPERTIES FIXTURES_REQUIRED "oedo_pack;terzaghi_np1"
+                     FIXTURES_SETUP terzaghi_frozen_np1)
+poresp_deck_test(NAME pp_terzaghi_frozen_np2 DECK ${EX}/terzaghi/load.in NP 2 VARS coupled=1 nrun=12000 gtol=0.05
+                 FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep/oedo.restart
+                 CHECK compare_terzaghi.py CHECK_ARGS ${CASES}/pp_terzaghi_frozen)
+set_tests_properties(pp_terzaghi_frozen_np2 PROPERTIES FIXTURES_REQUIRED "oedo_pack;terzaghi_frozen_np1")
+poresp_deck_test(NAME pp_terzaghi_fine_frozen DECK ${EX}/terzaghi/load.in
+                 VARS coupled=1 nrun=32000 perm=1.2e-11 gtol=0.05
+                 FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_oedo_prep_fine/oedo.restart
+                 CHECK check_terzaghi.py CHECK_ARGS ${CASES}/pp_oedo_drained_fine 0.03 0.03)
+set_tests_properties(pp_terzaghi_fine_frozen PROPERTIES FIXTURES_REQUIRED "oedo_pack_fine;oedo_M_fine")
+poresp_deck_test(NAME pp_skempton_frozen DECK box_skempton.in VARS gtol=0.05
+                 FILES ${EX}/terzaghi/materials.inc box_walls.inc box_strain.py ${CASES}/pp_box_prep/box.restart
+                 CHECK check_box.py CHECK_ARGS skempton ${CASES}/pp_box_drained_iso)
+set_tests_properties(pp_skempton_frozen PROPERTIES FIXTURES_REQUIRED "box_pack;box_iso")
 
 # Stability (PHYSICS 5): water (K_f/n = 22 GPa) on the soft test pack with a DEM step
 # 24x above the undrained estimate. The run must warn with a suggested step and then stop

@@ -1,6 +1,7 @@
-"""Terzaghi on N ranks against the serial run: layer-mean pore pressures within 1% of
-p0 at every common dump, settlement within 1% of the final settlement.
-usage: compare_terzaghi.py SERIAL_CASE_DIR"""
+"""Terzaghi against a reference run of the same column (the serial run, for N ranks; the
+run with a new geometry at every update, for geometry_tol): layer-mean pore pressures
+within 1% of p0 at every common dump, settlement within 1% of the final settlement.
+usage: compare_terzaghi.py REFERENCE_CASE_DIR"""
 import sys
 import glob
 import os
@@ -28,5 +29,5 @@ for f in sorted(glob.glob("prof.*.txt")):
             continue
         worst = max(worst, abs(a["f_pp[1]"][sa].mean() - b["f_pp[1]"][sb].mean()) / p0)
 print(f"pressure: max layer-mean difference {100*worst:.3f}% of p0")
-assert ds <= 0.01 and worst <= 0.01, "parallel Terzaghi differs from serial by more than 1%"
+assert ds <= 0.01 and worst <= 0.01, f"Terzaghi differs from the reference run {ref} by more than 1%"
 print("OK")

@@ -46,6 +46,21 @@ TEST_P(KernelTest, DerivativeMatchesFiniteDifference)
   }
 }
 
+// d/dr (W'/r), used by the frozen geometry's surface vectors: central differences of
+// g = W'/r over the support (away from r = 0 and from the cubic spline's kink at q = 1)
+TEST_P(KernelTest, GDerivativeMatchesFiniteDifference)
+{
+  const Kernel k(GetParam().t, GetParam().dim, 1.3e-3);
+  auto g = [&k](double r) { return k.dWdr(r) / r; };
+  for (double q = 0.05; q < 1.99; q += 0.037) {
+    if (std::fabs(q - 1.0) < 0.01) continue;
+    const double r = q * k.h, e = 1e-6 * k.h;
+    const double fd = (g(r + e) - g(r - e)) / (2.0 * e);
+    EXPECT_NEAR(k.dgdr(r), fd, 1e-6 * (std::fabs(fd) + k.sigma / (k.h * k.h * k.h))) << "q = " << q;
+  }
+  EXPECT_EQ(k.dgdr(2.0 * k.h), 0.0);
+}
+
 TEST_P(KernelTest, EvalEqualsSeparateCalls)
 {
   Kernel k(GetParam().t, GetParam().dim, 0.5);

@@ -477,3 +477,200 @@ TEST(HalfList, MatchesPerParticleSums3D) { check_half_against_reference(3, 9, 0,
 TEST(HalfList, MatchesPerParticleSums3DGhosts) { check_half_against_reference(3, 9, 150, KERNEL_WENDLAND_C2); }
 TEST(HalfList, MatchesPerParticleSumsCubic) { check_half_against_reference(3, 8, 60, KERNEL_CUBIC_SPLINE); }
 TEST(HalfList, MatchesPerParticleSums2D) { check_half_against_reference(2, 20, 40, KERNEL_WENDLAND_C2); }
+
+// Frozen geometry (fix keyword geometry_tol; sp_operators.h): on the geometry it was
+// taken from, the frozen divergence and gradient are the full sweeps' results (fewer
+// sums, other order); on a frozen geometry the divergence is linear in U, exact for
+// any affine U also at the truncated free surface, and blind to rigid motion, as is
+// the relative-displacement measure that decides the refresh.
+namespace {
+struct FrozenSetup {
+  int dim, nall, nl;
+  Lattice lat;
+  Kernel k;
+  HalfPairList H;
+  std::vector<double> xs, S, om, ss, Lsym, diagsum, acc, div, diag, pv, pw;
+  std::vector<FrozenImage> img;
+  FrozenSetup(int d, int nside, int nghost, const Plane *pl, int npl)
+      : dim(d), lat(nside, 1.0e-3, d), k(KERNEL_WENDLAND_C2, d, 1.3e-3)
+  {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> jit(-0.2e-3, 0.2e-3);
+    for (auto &x : lat.x)
+      for (int q = 0; q < d; ++q) x[q] += jit(rng);
+    nall = lat.size();
+    nl = nall - nghost;
+    xs.resize(3 * nall);
+    for (int i = 0; i < nall; ++i)
+      for (int q = 0; q < 3; ++q) xs[3 * i + q] = lat.x[i][q];
+    H.build(nl, nall, xs.data(), lat.active.data(), k.support() + 0.1e-3);
+    S.resize(nl);
+    half_geometry(H, xs.data(), k, eta2_factor() * k.h * k.h, 1.0, lat.vol.data(), S.data(), &pv, &pw);
+    om.resize(nall);
+    ss.resize(nall);
+    for (int i = 0; i < nall; ++i) {
+      om[i] = lat.vol[i] / (i < nl ? S[i] : 0.55);
+      ss[i] = 1e-6 * (1.0 + 0.2 * std::sin(3e3 * lat.x[i][0]));
+    }
+    // the refresh: the full sweep with the reference outputs, pair vectors, images
+    std::vector<double> u0(3 * nall, 0.0);
+    Lsym.resize(6 * nl);
+    diagsum.resize(nl);
+    acc.resize(16 * nl);
+    div.resize(nl);
+    diag.resize(nl);
+    half_divergence_diag(H, xs.data(), om.data(), u0.data(), d, pl, npl, k, NULL, ss.data(), acc.data(),
+                         div.data(), diag.data(), Lsym.data(), diagsum.data());
+    frozen_images(H, xs.data(), om.data(), pl, npl, k, d, img);
+  }
+  double D(const std::vector<double> &U, const Plane *pl, const double *du, std::vector<double> &out)
+  {
+    out.resize(nl);
+    std::vector<double> a(6 * nl);
+    return frozen_divergence(H, pv.data(), om.data(), U.data(), dim, img.data(), img.size(), pl, du, Lsym.data(),
+                             a.data(), out.data());
+  }
+};
+
+void check_frozen_matches_full(int dim, int nside, int nghost)
+{
+  const Plane pl[2] = {{0, -0.4e-3, 2e-7}, {1, (nside - 0.6) * 1e-3, -3e-7}};
+  FrozenSetup f(dim, nside, nghost, pl, 2);
+  EXPECT_GT(f.img.size(), 0u);
+  std::vector<double> u(3 * f.nall, 0.0), p(f.nall);
+  for (int i = 0; i < f.nall; ++i) {
+    p[i] = 1e5 + 3e7 * f.lat.x[i][0] - 1e7 * f.lat.x[i][1] + 5e3 * std::sin(4e3 * f.lat.x[i][0]);
+    for (int q = 0; q < dim; ++q) u[3 * i + q] = 1e-6 * std::sin(2e3 * f.lat.x[i][q] + q);
+  }
+  std::vector<double> div(f.nl), diag(f.nl), acc(16 * f.nl), ga(6 * f.nl), gf(6 * f.nl, 0.0), D;
+  half_divergence_diag(f.H, f.xs.data(), f.om.data(), u.data(), dim, pl, 2, f.k, NULL, f.ss.data(), acc.data(),
+                       div.data(), diag.data());
+  half_force_terms(f.H, f.xs.data(), f.om.data(), p.data(), ga.data());
+  const double du[2] = {pl[0].du, pl[1].du};
+  f.D(u, pl, du, D);
+  // on the reference (U = 0) the surface vectors are the reference ones
+  std::vector<double> aref(3 * f.nl), zero(3 * f.nall, 0.0);
+  for (int i = 0; i < f.nl; ++i)
+    for (int q = 0; q < 3; ++q) aref[3 * i + q] = ga[6 * i + 3 + q];
+  frozen_force_terms(f.H, f.pv.data(), f.pw.data(), f.om.data(), p.data(), zero.data(), aref.data(), gf.data());
+  for (int i = 0; i < f.nl; ++i) {
+    EXPECT_NEAR(D[i], div[i], 1e-12 * 1e-3) << i;
+    EXPECT_NEAR(f.diagsum[i] / f.ss[i], diag[i], 1e-13 * std::fabs(diag[i])) << i;
+    for (int q = 0; q < dim; ++q) {
+      EXPECT_NEAR(gf[6 * i + q], ga[6 * i + q], 1e-11 * (std::fabs(ga[6 * i + q]) + 3e4)) << i;
+      EXPECT_EQ(gf[6 * i + 3 + q], aref[3 * i + q]) << i;
+    }
+  }
+}
+}  // namespace
+
+TEST(Frozen, MatchesFullSweepsOnTheReference3D) { check_frozen_matches_full(3, 8, 100); }
+TEST(Frozen, MatchesFullSweepsOnTheReference2D) { check_frozen_matches_full(2, 18, 30); }
+
+TEST(Frozen, LinearExactForAffineBlindToRigidMotion)
+{
+  FrozenSetup f(3, 8, 0, NULL, 0);
+  const double A[3][3] = {{-2e-3, 3e-4, 0.0}, {1e-4, 5e-4, -2e-4}, {0.0, 7e-4, -1e-3}};
+  const double trA = A[0][0] + A[1][1] + A[2][2];
+  std::vector<double> U(3 * f.nall), U0(3 * f.nall), dU(3 * f.nall), D, D0, dD;
+  for (int i = 0; i < f.nall; ++i)
+    for (int p = 0; p < 3; ++p) {
+      U[3 * i + p] = 1e-6;  // rigid shift on top
+      for (int q = 0; q < 3; ++q) U[3 * i + p] += A[p][q] * f.xs[3 * i + q];
+      U0[3 * i + p] = 1e-7 * std::sin(2e3 * f.xs[3 * i + p] + p);
+      dU[3 * i + p] = U[3 * i + p] - U0[3 * i + p];
+    }
+  f.D(U, NULL, NULL, D);
+  f.D(U0, NULL, NULL, D0);
+  f.D(dU, NULL, NULL, dD);
+  for (int i = 0; i < f.nl; ++i) {
+    EXPECT_NEAR(D[i], trA, 1e-12) << i;                 // affine: exact, also at the surface
+    EXPECT_NEAR(D[i] - D0[i], dD[i], 1e-15) << i;       // linear: one interval = D(now) - D(last)
+  }
+  // rigid motion: no strain, no relative displacement (no refresh)
+  std::vector<double> R(3 * f.nall);
+  for (int i = 0; i < f.nall; ++i)
+    for (int p = 0; p < 3; ++p) R[3 * i + p] = 1e-5 * (p + 1);
+  EXPECT_EQ(f.D(R, NULL, NULL, D), 0.0);
+  for (int i = 0; i < f.nl; ++i) EXPECT_NEAR(D[i], 0.0, 1e-15) << i;
+  // one particle moved by delta: the relative measure reads delta
+  std::vector<double> Z(3 * f.nall, 0.0);
+  Z[3 * 100 + 1] = 2e-7;
+  EXPECT_DOUBLE_EQ(std::sqrt(f.D(Z, NULL, NULL, D)), 2e-7);
+}
+
+// Wall images on the frozen geometry: particles and walls translating together is no
+// strain and no relative displacement; a wall moving alone is seen by the rows at it.
+TEST(Frozen, WallImagesFollowTheWall)
+{
+  const Plane pl[1] = {{2, -0.5e-3, 0.0}};
+  FrozenSetup f(3, 8, 0, pl, 1);
+  ASSERT_GT(f.img.size(), 0u);
+  std::vector<double> U(3 * f.nall), D;
+  const double b[3] = {1e-6, -2e-6, 3e-6};
+  for (int i = 0; i < f.nall; ++i)
+    for (int p = 0; p < 3; ++p) U[3 * i + p] = b[p];
+  double du = b[2];
+  EXPECT_EQ(f.D(U, pl, &du, D), 0.0);
+  for (int i = 0; i < f.nl; ++i) EXPECT_NEAR(D[i], 0.0, 1e-15) << i;
+  std::vector<double> Z(3 * f.nall, 0.0);
+  du = 1e-7;  // the floor moves up into the pack at rest: compression at the floor
+  EXPECT_DOUBLE_EQ(std::sqrt(f.D(Z, pl, &du, D)), 1e-7);
+  int compressed = 0;
+  for (int i = 0; i < f.nl; ++i) {
+    if (f.xs[3 * i + 2] > -0.5e-3 + f.k.support()) EXPECT_EQ(D[i], 0.0) << i;
+    else compressed += D[i] < 0.0;
+  }
+  EXPECT_GT(compressed, 0);
+}
+
+// The surface vectors on the frozen geometry follow the displacement to first order:
+// after random relative displacements of 1% and 2% of the spacing, the error against
+// the surface vectors recomputed at the new positions is second order (it falls by
+// about 4 when the displacement halves) and a twentieth of that of keeping them frozen.
+TEST(Frozen, SurfaceVectorsFirstOrder)
+{
+  for (KernelType kt : {KERNEL_WENDLAND_C2, KERNEL_CUBIC_SPLINE}) {
+    FrozenSetup f(3, 8, 0, NULL, 0);
+    f.k.set(kt, 3, f.k.h);
+    half_geometry(f.H, f.xs.data(), f.k, eta2_factor() * f.k.h * f.k.h, 1.0, f.lat.vol.data(), f.S.data(), &f.pv,
+                  &f.pw);
+    const int n = f.nall;
+    std::vector<double> p(n, 1e5), ga0(6 * n), aref(3 * n), ga1(6 * n), gl(6 * n);
+    half_force_terms(f.H, f.xs.data(), f.om.data(), p.data(), ga0.data());
+    for (int i = 0; i < n; ++i)
+      for (int q = 0; q < 3; ++q) aref[3 * i + q] = ga0[6 * i + 3 + q];
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> un(-1.0, 1.0);
+    std::vector<double> dir(3 * n);
+    for (double &d : dir) d = un(rng);
+    double err[2], frozen[2];
+    const double eps[2] = {0.02e-3, 0.01e-3};
+    for (int t = 0; t < 2; ++t) {
+      std::vector<double> U(3 * n), x1(3 * n);
+      for (int q = 0; q < 3 * n; ++q) { U[q] = eps[t] * dir[q]; x1[q] = f.xs[q] + U[q]; }
+      // exact: the same pairs (the compacted list of the reference) at the new positions
+      HalfPairList H1 = f.H;
+      for (int i = 0; i < n; ++i)
+        for (int m = H1.first[i]; m < H1.first[i + 1]; ++m) {
+          const int k = H1.j[m];
+          double rr = 0.0;
+          for (int d = 0; d < 3; ++d) rr += (x1[3 * i + d] - x1[3 * k + d]) * (x1[3 * i + d] - x1[3 * k + d]);
+          H1.g[m] = f.k.dWdr(std::sqrt(rr)) / std::sqrt(rr);
+        }
+      half_force_terms(H1, x1.data(), f.om.data(), p.data(), ga1.data());
+      frozen_force_terms(f.H, f.pv.data(), f.pw.data(), f.om.data(), p.data(), U.data(), aref.data(), gl.data());
+      err[t] = frozen[t] = 0.0;
+      for (int i = 0; i < n; ++i)
+        for (int q = 0; q < 3; ++q) {
+          err[t] = std::max(err[t], std::fabs(gl[6 * i + 3 + q] - ga1[6 * i + 3 + q]));
+          frozen[t] = std::max(frozen[t], std::fabs(aref[3 * i + q] - ga1[6 * i + 3 + q]));
+        }
+    }
+    std::printf("surface vectors, kernel %d: first-order error %.3g -> %.3g (ratio %.2f), frozen %.3g -> %.3g\n",
+                static_cast<int>(kt), err[0], err[1], err[0] / err[1], frozen[0], frozen[1]);
+    EXPECT_LT(err[0], 0.1 * frozen[0]);  // measured 0.05 at 2% of the spacing (0.015 h)
+    EXPECT_GT(err[0] / err[1], 3.0);  // second order: 4 for a smooth kernel
+    EXPECT_LT(err[0] / err[1], 5.0);
+  }
+}
