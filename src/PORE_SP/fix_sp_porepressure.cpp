@@ -453,6 +453,7 @@ void FixSPPorePressure::setup(int vflag)
   t_fix_ = 0.0;
   nupd_run_ = 0;
   nrefresh_run_ = 0;
+  nkept_run_ = 0;
   t_run0_ = MPI_Wtime();
 }
 
@@ -485,11 +486,12 @@ void FixSPPorePressure::post_run()
            nupd_run_, glob[0], glob[1], 100.0 * glob[0] / glob[1],
            nupd_run_ > 0 ? 1e3 * glob[0] / nupd_run_ : 0.0);
   log_line(msg);
-  if (geometry_tol_ > 0.0) {
+  if (geometry_tol_ > 0.0 && nupd_run_ > 0) {
     snprintf(msg, sizeof(msg),
              "Fix sp/porepressure: geometry refreshed at %ld of %ld updates (geometry_tol %g; largest "
-             "relative displacement at the last frozen update %.3g h)",
-             nrefresh_run_, nupd_run_, geometry_tol_, last_rel_);
+             "relative displacement at the last frozen update %.3g h; kept over %ld list rebuilds "
+             "of LIGGGHTS)",
+             nrefresh_run_, nupd_run_, geometry_tol_, last_rel_, nkept_run_);
     log_line(msg);
   }
 }
@@ -521,6 +523,8 @@ void FixSPPorePressure::update_pressure()
     need_refresh_ = false;
     ref_nlocal_ = atom->nlocal;
     ref_nall_ = atom->nlocal + atom->nghost;
+    ref_tag_.assign(atom->tag, atom->tag + ref_nall_);
+    ref_image_.assign(atom->image, atom->image + ref_nlocal_);
     Dprev_.assign(atom->nlocal, 0.0);
     aref_.resize(3 * static_cast<size_t>(atom->nlocal));
     for (int i = 0; i < atom->nlocal; ++i)
@@ -532,17 +536,38 @@ void FixSPPorePressure::update_pressure()
 }
 
 // Whether this update can run on the frozen geometry: a reference is in place, no pair
-// of neighbours has moved tol h relative to each other since, the host has not rebuilt
-// its lists (atoms migrate and ghosts are renumbered only then) and no atom is new.
+// of neighbours has moved tol h relative to each other since, and every atom, owned or
+// ghost, still has the index it had at the reference. The host's list rebuilds are for
+// its contacts (skin), not for the kernel geometry, which only needs the indices: they
+// change when atoms migrate between ranks, are sorted, inserted or deleted, or when the
+// ghosts come out in another order; an atom wrapped across a periodic boundary keeps its
+// index but jumps, which its image flag (owned) or its position (ghost) shows.
 bool FixSPPorePressure::geometry_frozen()
 {
-  if (!(geometry_tol_ > 0.0) || !ref_valid_ || need_refresh_ || neighbor->lastcall != list_lastcall_)
-    return false;
-  // atoms are inserted or deleted at steps where the host rebuilds (caught above); a
-  // changed count without a rebuild is caught here, on any rank
-  int change = (atom->nlocal != ref_nlocal_ || atom->nlocal + atom->nghost != ref_nall_) ? 1 : 0;
+  if (!(geometry_tol_ > 0.0) || !ref_valid_ || need_refresh_) return false;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  int change = (nlocal != ref_nlocal_ || nall != ref_nall_) ? 1 : 0;
+  const bool rebuilt = neighbor->lastcall != list_lastcall_;
+  if (!change && rebuilt) {
+    const int *tag = atom->tag;
+    const tagint *image = atom->image;
+    double **x = atom->x;
+    for (int i = 0; i < nall && !change; ++i)
+      if (tag[i] != ref_tag_[i]) change = 1;
+    for (int i = 0; i < nlocal && !change; ++i)
+      if (image[i] != ref_image_[i]) change = 1;
+    const int per[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+    const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+    for (int i = nlocal; i < nall && !change; ++i)
+      for (int d = 0; d < 3; ++d)
+        if (per[d] && std::fabs(x[i][d] - xs_[3 * i + d]) > 0.5 * prd[d]) change = 1;
+  }
   int any = 0;
   MPI_Allreduce(&change, &any, 1, MPI_INT, MPI_MAX, world);
+  if (!any && rebuilt && kept_lastcall_ != neighbor->lastcall) {
+    ++nkept_run_;
+    kept_lastcall_ = neighbor->lastcall;
+  }
   return !any;
 }
 

@@ -154,6 +154,10 @@ class FixSPPorePressure : public Fix {
   std::vector<PoreSP::FrozenImage> fimg_;  // wall images of the strain measure
   std::vector<double> wall_ref_, dwall_ref_;  // wall / drained-wall positions at the reference
   long nrefresh_run_ = 0;        // refreshing updates in the current run (post_run line)
+  long nkept_run_ = 0;           // host list rebuilds the frozen geometry survived (same indices)
+  bigint kept_lastcall_ = -1;
+  std::vector<int> ref_tag_;     // tags of owned + ghost atoms at the reference (index check)
+  std::vector<tagint> ref_image_;  // image flags of owned atoms at the reference
   double last_rel_ = 0.0;        // largest relative displacement / h at the last frozen update
   int nonfinite_ = 0;            // non-finite p or force on this rank (frozen compute_forces)
   std::vector<double> ff_;       // contiguous copy of the fluid force columns (apply_forces)

@@ -103,6 +103,13 @@ foreach(np 1 2)
                    FILES ${EX}/diffusion/pack_lattice.inc CHECK check_restart.py)
 endforeach()
 
+# ... and on the frozen geometry (geometry_tol): the continued run refreshes at its first
+# update, the uninterrupted one does not; with the skeleton at rest both geometries agree
+foreach(np 1 2)
+  poresp_deck_test(NAME pp_restart_wall_frozen_np${np} DECK wall_restart.in NP ${np} VARS gtol=0.05
+                   FILES ${EX}/diffusion/pack_lattice.inc CHECK check_restart.py)
+endforeach()
+
 # gradient difference + drained_wall warns (and runs); with the default gradient no warning
 poresp_deck_test(NAME pp_warn_drained_wall_difference DECK warn_drained_wall.in NP 1 VARS grad=difference
                  FILES ${EX}/diffusion/pack_lattice.inc
