@@ -496,10 +496,10 @@ void FixSPPorePressure::post_run()
   }
 }
 
-
 void FixSPPorePressure::update_pressure()
 {
   const double dtc = (update->ntimestep - last_update_) * update->dt;
+  p_in_sync_ = false;  // until volumetric_strain has written the pressures
   frozen_now_ = geometry_frozen();
   if (!frozen_now_) {
     refresh_geometry(false);
@@ -515,6 +515,7 @@ void FixSPPorePressure::update_pressure()
   forward(STAGE_P);
   compute_forces();
   check_finite(frozen_now_ ? nonfinite_ : -1);
+  p_in_sync_ = false;
   last_update_ = update->ntimestep;
   if (geometry_tol_ > 0.0 && !frozen_now_) {
     // this update's geometry is the new reference (volumetric_strain kept L_i, the
@@ -571,7 +572,6 @@ bool FixSPPorePressure::geometry_frozen()
   return !any;
 }
 
-
 // 2. Volumetric strain increment over the interval, porosity and volumetric source
 // dp = -(alpha / S_s) d(eps_v). Two measures (keyword strain):
 //  divergence (default): d(eps_v) = corrected divergence of the displacement since the
@@ -600,8 +600,8 @@ void FixSPPorePressure::volumetric_strain(double dtc)
         s[i][COL_DX + d] = xu[d] - s[i][COL_XPX + d];
         s[i][COL_XPX + d] = xu[d];
       }
-      // since the reference: atoms are wrapped back into a periodic box only when the
-      // host rebuilds its lists, which ends the frozen geometry, so x - x_ref is continuous
+      // since the reference: an atom wrapped back into a periodic box changes its image
+      // flag, which ends the frozen geometry (geometry_frozen), so x - x_ref is continuous
       if (frozen_now_)
         for (int d = 0; d < 3; ++d) u_[3 * i + d] = x[i][d] - xs_[3 * i + d];
     }
@@ -658,9 +658,13 @@ void FixSPPorePressure::volumetric_strain(double dtc)
   }
   double deps_max = 0.0;
   if (frozen_now_) ss_.assign(nlocal, 0.0);
+  // from here to the end of the update every change of a pressure column is also made
+  // in p_, so forward(STAGE_P) need not copy the owned values again (p_in_sync_)
+  p_.resize(nall);
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) {
       if (frozen_now_) diag_[i] = 0.0;
+      p_[i] = s[i][COL_P];
       continue;
     }
     if (frozen_now_) {
@@ -681,8 +685,10 @@ void FixSPPorePressure::volumetric_strain(double dtc)
     s[i][COL_SPREV] = s[i][COL_S];
     s[i][COL_EPSDOT] = (dtc > 0.0) ? deps / dtc : 0.0;
     s[i][COL_P] -= alpha_ * deps / ss_[i];
+    p_[i] = s[i][COL_P];
     deps_max = std::max(deps_max, std::fabs(deps));
   }
+  p_in_sync_ = true;
   // A quasi-static skeleton strains by far less than 5% between two updates; more means
   // the explicit fluid-solid coupling has gone unstable (undrained stiffening, PHYSICS 5).
   // Stop before the particles fly apart (LIGGGHTS would go on with lost atoms).
@@ -854,11 +860,17 @@ void FixSPPorePressure::enforce_pressure_bounds()
   for (size_t k = 0; k < drained_.size(); ++k) {
     const double pb = pressure_value(drained_[k].p);
     for (int i = 0; i < nlocal; ++i)
-      if ((mask[i] & groupbit) && (mask[i] & drained_[k].bit)) s[i][COL_P] = pb;
+      if ((mask[i] & groupbit) && (mask[i] & drained_[k].bit)) {
+        s[i][COL_P] = pb;
+        if (p_in_sync_) p_[i] = pb;
+      }
   }
   if (std::isfinite(p_cav_))
     for (int i = 0; i < nlocal; ++i)
-      if ((mask[i] & groupbit) && s[i][COL_P] < p_cav_) s[i][COL_P] = p_cav_;
+      if ((mask[i] & groupbit) && s[i][COL_P] < p_cav_) {
+        s[i][COL_P] = p_cav_;
+        if (p_in_sync_) p_[i] = p_cav_;
+      }
 }
 
 // Explicit diffusion over dt_total. The discrete operator is
@@ -921,7 +933,10 @@ void FixSPPorePressure::diffuse(double dt_total)
     PoreSP::half_apply(pairs_, om_.data(), p_.data(), ss_.data(), lap_.data());
     for (size_t t = 0; t < img_.size(); ++t) lap_[img_[t].i] += PoreSP::image_rate(img_[t], p_.data());
     for (int i = 0; i < nlocal; ++i)
-      if (free_[i]) s[i][COL_P] += dts * lap_[i];
+      if (free_[i]) {
+        s[i][COL_P] += dts * lap_[i];
+        p_[i] = s[i][COL_P];  // in step (p_in_sync_ holds here: set by volumetric_strain)
+      }
     enforce_pressure_bounds();
   }
 }
@@ -1107,7 +1122,8 @@ void FixSPPorePressure::forward(int stage)
       for (int d = 0; d < 3; ++d) u_[3 * i + d] = s[i][COL_DX + d];
   } else {
     p_.resize(nall);
-    for (int i = 0; i < nlocal; ++i) p_[i] = s[i][COL_P];
+    if (!p_in_sync_)
+      for (int i = 0; i < nlocal; ++i) p_[i] = s[i][COL_P];
   }
   comm_stage_ = stage;
   comm->forward_comm_fix(this);

@@ -160,6 +160,7 @@ class FixSPPorePressure : public Fix {
   std::vector<tagint> ref_image_;  // image flags of owned atoms at the reference
   double last_rel_ = 0.0;        // largest relative displacement / h at the last frozen update
   int nonfinite_ = 0;            // non-finite p or force on this rank (frozen compute_forces)
+  bool p_in_sync_ = false;       // p_ holds the owned pressures (inside an update, see volumetric_strain)
   std::vector<double> ff_;       // contiguous copy of the fluid force columns (apply_forces)
   bool ff_valid_;
   bigint ff_lastcall_;
