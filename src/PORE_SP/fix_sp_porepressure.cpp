@@ -718,13 +718,18 @@ void FixSPPorePressure::refresh_geometry(bool force_rebuild)
   xs_.resize(3 * static_cast<size_t>(nall));
   for (int i = 0; i < nall; ++i)
     for (int d = 0; d < 3; ++d) xs_[3 * i + d] = x[i][d];
-  if (force_rebuild || !list_valid_ || neighbor->lastcall != list_lastcall_) {
+  bool build = force_rebuild || !list_valid_;
+  if (!build && neighbor->lastcall != list_lastcall_) build = !candidates_valid();
+  if (build) {
     active_.resize(nall);
     for (int i = 0; i < nall; ++i) active_[i] = (mask[i] & groupbit) ? 1 : 0;
     pairs_.build(nlocal, nall, xs_.data(), active_.data(), kernel_.support() + neighbor->skin);
-    list_lastcall_ = neighbor->lastcall;
     list_valid_ = true;
+    build_nlocal_ = nlocal;
+    build_tag_.assign(atom->tag, atom->tag + nall);
+    xbuild_ = xs_;
   }
+  list_lastcall_ = neighbor->lastcall;
 
   vol_.resize(nall);
   for (int i = 0; i < nall; ++i) {
@@ -756,6 +761,30 @@ void FixSPPorePressure::refresh_geometry(bool force_rebuild)
     }
   }
   forward(STAGE_OMEGA_KAPPA);
+}
+
+// After a list rebuild of LIGGGHTS: whether the fix's candidate pairs (cut 2h + skin, at
+// the positions of their build) still hold every pair inside 2h. They do while the same
+// atoms sit in the same slots, owned and ghost (tags, group), and none has moved skin/2
+// since the build: two atoms 2h apart now were then at most 2h + skin apart. LIGGGHTS
+// counts the same skin/2 from its own last build, which can be later than the fix's
+// (the fix builds at its updates only), so this saves a build on some of LIGGGHTS'.
+bool FixSPPorePressure::candidates_valid()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  int bad = (nlocal != build_nlocal_ || nall != static_cast<int>(build_tag_.size())) ? 1 : 0;
+  const int *tag = atom->tag, *mask = atom->mask;
+  double **x = atom->x;
+  const double lim2 = 0.25 * neighbor->skin * neighbor->skin;
+  for (int i = 0; i < nall && !bad; ++i) {
+    if (tag[i] != build_tag_[i] || active_[i] != ((mask[i] & groupbit) ? 1 : 0)) { bad = 1; break; }
+    const double *xb = &xbuild_[3 * static_cast<size_t>(i)];
+    const double d0 = x[i][0] - xb[0], d1 = x[i][1] - xb[1], d2 = x[i][2] - xb[2];
+    if (d0 * d0 + d1 * d1 + d2 * d2 >= lim2) bad = 1;
+  }
+  int any = 0;
+  MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
+  return !any;
 }
 
 // Reference state of atoms that have none yet (first run, or inserted later):

@@ -112,6 +112,9 @@ class FixSPPorePressure : public Fix {
   bool forces_valid_;
   bigint list_lastcall_;
   bool list_valid_;
+  int build_nlocal_ = -1;        // the candidate list's build: owned count, tags, positions
+  std::vector<int> build_tag_;
+  std::vector<double> xbuild_;
   PoreSP::HalfPairList pairs_;   // half list, see sp_pairlist.h
   std::vector<int> active_;
   // Contiguous copies for the pair sweeps (owned + ghost): positions (3 per atom), and
@@ -176,6 +179,7 @@ class FixSPPorePressure : public Fix {
   void diffuse(double dt_total);
   void compute_forces();
   bool geometry_frozen();
+  bool candidates_valid();
   void apply_forces();
   void enforce_pressure_bounds();
   void forward(int stage);
