@@ -69,7 +69,7 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       store_(NULL), last_update_(-1), forces_valid_(false), list_lastcall_(-1),
       list_valid_(false), comm_stage_(STAGE_P), last_nsub_(0), last_dt_limit_(0.0),
       stats_step_(-1), last_surface_scale_(1.0), dt_fluid_(0.0), ref_valid_(false), need_refresh_(false),
-      frozen_now_(false), ref_nlocal_(-1), ref_nall_(-1), ff_valid_(false), ff_lastcall_(-1),
+      frozen_now_(false), ff_valid_(false), ff_lastcall_(-1),
       ff_n_(-1)
 {
   if (!atom->radius_flag || !atom->rmass_flag)
@@ -514,7 +514,7 @@ void FixSPPorePressure::update_pressure()
   // 5. force
   forward(STAGE_P);
   compute_forces();
-  check_finite(frozen_now_ ? nonfinite_ : -1);
+  check_finite(nonfinite_);
   p_in_sync_ = false;
   last_update_ = update->ntimestep;
   if (geometry_tol_ > 0.0 && !frozen_now_) {
@@ -522,10 +522,7 @@ void FixSPPorePressure::update_pressure()
     // diagonal sums and the wall images; compute_forces the surface vectors)
     ref_valid_ = true;
     need_refresh_ = false;
-    ref_nlocal_ = atom->nlocal;
-    ref_nall_ = atom->nlocal + atom->nghost;
-    ref_tag_.assign(atom->tag, atom->tag + ref_nall_);
-    ref_image_.assign(atom->image, atom->image + ref_nlocal_);
+    ref_tag_.assign(atom->tag, atom->tag + atom->nlocal + atom->nghost);
     Dprev_.assign(atom->nlocal, 0.0);
     aref_.resize(3 * static_cast<size_t>(atom->nlocal));
     for (int i = 0; i < atom->nlocal; ++i)
@@ -541,35 +538,40 @@ void FixSPPorePressure::update_pressure()
 // ghost, still has the index it had at the reference. The host's list rebuilds are for
 // its contacts (skin), not for the kernel geometry, which only needs the indices: they
 // change when atoms migrate between ranks, are sorted, inserted or deleted, or when the
-// ghosts come out in another order; an atom wrapped across a periodic boundary keeps its
-// index but jumps, which its image flag (owned) or its position (ghost) shows.
+// ghosts come out in another order (checked once per rebuild). An atom wrapped across a
+// periodic boundary keeps its index but jumps by a box length from its reference position.
 bool FixSPPorePressure::geometry_frozen()
 {
   if (!(geometry_tol_ > 0.0) || !ref_valid_ || need_refresh_) return false;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  int change = (nlocal != ref_nlocal_ || nall != ref_nall_) ? 1 : 0;
-  const bool rebuilt = neighbor->lastcall != list_lastcall_;
-  if (!change && rebuilt) {
-    const int *tag = atom->tag;
-    const tagint *image = atom->image;
-    double **x = atom->x;
-    for (int i = 0; i < nall && !change; ++i)
-      if (tag[i] != ref_tag_[i]) change = 1;
-    for (int i = 0; i < nlocal && !change; ++i)
-      if (image[i] != ref_image_[i]) change = 1;
+  int change = (nlocal != static_cast<int>(Dprev_.size()) || nall != static_cast<int>(ref_tag_.size())) ? 1 : 0;
+  const bool check = neighbor->lastcall != list_lastcall_ && neighbor->lastcall != kept_lastcall_;
+  if (!change && check) {
+    change = same_slots(ref_tag_) ? 0 : 1;
     const int per[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
     const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
-    for (int i = nlocal; i < nall && !change; ++i)
+    double **x = atom->x;
+    for (int i = 0; i < nall && !change; ++i)
       for (int d = 0; d < 3; ++d)
         if (per[d] && std::fabs(x[i][d] - xs_[3 * i + d]) > 0.5 * prd[d]) change = 1;
   }
   int any = 0;
   MPI_Allreduce(&change, &any, 1, MPI_INT, MPI_MAX, world);
-  if (!any && rebuilt && kept_lastcall_ != neighbor->lastcall) {
+  if (!any && check) {
     ++nkept_run_;
     kept_lastcall_ = neighbor->lastcall;
   }
   return !any;
+}
+
+// The same atoms (tags) in the same owned and ghost slots as recorded in tags.
+bool FixSPPorePressure::same_slots(const std::vector<int> &tags) const
+{
+  const int nall = atom->nlocal + atom->nghost;
+  if (nall != static_cast<int>(tags.size())) return false;
+  for (int i = 0; i < nall; ++i)
+    if (atom->tag[i] != tags[i]) return false;
+  return true;
 }
 
 // 2. Volumetric strain increment over the interval, porosity and volumetric source
@@ -725,7 +727,6 @@ void FixSPPorePressure::refresh_geometry(bool force_rebuild)
     for (int i = 0; i < nall; ++i) active_[i] = (mask[i] & groupbit) ? 1 : 0;
     pairs_.build(nlocal, nall, xs_.data(), active_.data(), kernel_.support() + neighbor->skin);
     list_valid_ = true;
-    build_nlocal_ = nlocal;
     build_tag_.assign(atom->tag, atom->tag + nall);
     xbuild_ = xs_;
   }
@@ -771,13 +772,13 @@ void FixSPPorePressure::refresh_geometry(bool force_rebuild)
 // (the fix builds at its updates only), so this saves a build on some of LIGGGHTS'.
 bool FixSPPorePressure::candidates_valid()
 {
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  int bad = (nlocal != build_nlocal_ || nall != static_cast<int>(build_tag_.size())) ? 1 : 0;
-  const int *tag = atom->tag, *mask = atom->mask;
+  const int nall = atom->nlocal + atom->nghost;
+  int bad = (atom->nlocal != pairs_.nlocal || !same_slots(build_tag_)) ? 1 : 0;
+  const int *mask = atom->mask;
   double **x = atom->x;
   const double lim2 = 0.25 * neighbor->skin * neighbor->skin;
   for (int i = 0; i < nall && !bad; ++i) {
-    if (tag[i] != build_tag_[i] || active_[i] != ((mask[i] & groupbit) ? 1 : 0)) { bad = 1; break; }
+    if (active_[i] != ((mask[i] & groupbit) ? 1 : 0)) { bad = 1; break; }
     const double *xb = &xbuild_[3 * static_cast<size_t>(i)];
     const double d0 = x[i][0] - xb[0], d1 = x[i][1] - xb[1], d2 = x[i][2] - xb[2];
     if (d0 * d0 + d1 * d1 + d2 * d2 >= lim2) bad = 1;
@@ -990,7 +991,6 @@ void FixSPPorePressure::compute_forces()
 {
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
-  double **x = atom->x;
   double **s = store_;
   if (frozen_now_) {
     // the interior gradient on the reference geometry, the surface vectors to first
@@ -998,44 +998,52 @@ void FixSPPorePressure::compute_forces()
     // scale c that of the reference (sp_operators.h: frozen_force_terms)
     PoreSP::frozen_force_terms(pairs_, pv_.data(), pw_.data(), om_.data(), p_.data(), u_.data(), aref_.data(),
                                gradsurf_.data());
-    // one pass over the rows: the force columns, apply_forces' contiguous copy and the
-    // count for check_finite
-    const double c = symmetric_gradient_ ? last_surface_scale_ : 0.0;
-    ff_.resize(3 * static_cast<size_t>(nlocal));
-    int bad = 0;
-    for (int i = 0; i < nlocal; ++i) {
-      double F[3] = {0.0, 0.0, 0.0};
-      if (mask[i] & groupbit) {
-        const double *G = &gradsurf_[6 * i], *a = G + 3;
-        const double om = s[i][COL_OMEGA], p = s[i][COL_P], dp = c * (p - p_ref_);
-        F[0] = -om * G[0] + dp * a[0];
-        F[1] = -om * G[1] + dp * a[1];
-        F[2] = (dim_ == 3) ? -om * G[2] + dp * a[2] : 0.0;
-        if (!(std::isfinite(p) && std::isfinite(F[0]) && std::isfinite(F[1]) && std::isfinite(F[2]))) ++bad;
-      }
-      for (int d = 0; d < 3; ++d) s[i][COL_FX + d] = ff_[3 * i + d] = F[d];
-    }
-    ff_lastcall_ = neighbor->lastcall;
-    ff_n_ = nlocal;
-    ff_valid_ = true;
-    nonfinite_ = bad;
-    return;
+  } else {
+    // interior gradient (difference form) and surface vector of all owned particles
+    gradsurf_.resize(6 * static_cast<size_t>(nlocal));
+    PoreSP::half_force_terms(pairs_, xs_.data(), om_.data(), p_.data(), gradsurf_.data());
+    if (symmetric_gradient_) last_surface_scale_ = surface_scale();
   }
-  // interior gradient (difference form) and surface vector of all owned particles
-  gradsurf_.resize(6 * static_cast<size_t>(nlocal));
-  PoreSP::half_force_terms(pairs_, xs_.data(), om_.data(), p_.data(), gradsurf_.data());
-  // sums: 0 x.a, 1 interior S, 2 interior count, 3 solid volume, 4 max S
+  // one pass over the rows: the force columns, apply_forces' contiguous copy and the
+  // count for check_finite
+  const double c = last_surface_scale_;
+  ff_.resize(3 * static_cast<size_t>(nlocal));
+  int bad = 0;
+  for (int i = 0; i < nlocal; ++i) {
+    double F[3] = {0.0, 0.0, 0.0};
+    if (mask[i] & groupbit) {
+      const double *G = &gradsurf_[6 * i], *a = G + 3;
+      const double om = s[i][COL_OMEGA], p = s[i][COL_P], dp = c * (p - p_ref_);
+      for (int d = 0; d < dim_; ++d) {
+        F[d] = -om * G[d];
+        if (symmetric_gradient_) F[d] += dp * a[d];
+      }
+      if (!(std::isfinite(p) && std::isfinite(F[0]) && std::isfinite(F[1]) && std::isfinite(F[2]))) ++bad;
+    }
+    for (int d = 0; d < 3; ++d) s[i][COL_FX + d] = ff_[3 * i + d] = F[d];
+  }
+  ff_lastcall_ = neighbor->lastcall;
+  ff_n_ = nlocal;
+  ff_valid_ = true;
+  nonfinite_ = bad;
+}
+
+// The scale c of the surface traction (surface_scale auto: the closed-body identity
+// above, from the surface vectors in gradsurf_; else the user's factor).
+double FixSPPorePressure::surface_scale()
+{
+  if (!surface_auto_) return surface_scale_;
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **x = atom->x;
+  double **s = store_;
+  // sums: 0 x.a, 1 interior S, 2 interior count, 3 solid volume
   double loc[4] = {0.0, 0.0, 0.0, 0.0};
   double smax = 0.0;
   for (int i = 0; i < nlocal; ++i) {
-    s[i][COL_FX] = s[i][COL_FY] = s[i][COL_FZ] = 0.0;
     if (!(mask[i] & groupbit)) continue;
-    const double *G = &gradsurf_[6 * i], *a = G + 3;
+    const double *a = &gradsurf_[6 * i + 3];
     const double om = s[i][COL_OMEGA];
-    s[i][COL_FX] = -om * G[0];
-    s[i][COL_FY] = -om * G[1];
-    s[i][COL_FZ] = -om * G[2];
-    if (!symmetric_gradient_) continue;
     double xu[3];
     domain->unmap(x[i], atom->image[i], xu);
     // only non-periodic axes have a surface: the identity holds per bounded axis
@@ -1049,37 +1057,19 @@ void FixSPPorePressure::compute_forces()
     loc[3] += vol_[i];
     smax = std::max(smax, s[i][COL_S]);
   }
-  if (symmetric_gradient_) {
-    double glob[4], gsmax;
-    MPI_Allreduce(loc, glob, 4, MPI_DOUBLE, MPI_SUM, world);
-    MPI_Allreduce(&smax, &gsmax, 1, MPI_DOUBLE, MPI_MAX, world);
-    double c = 1.0;
-    if (surface_auto_) {
-      const double Sbulk = (glob[2] > 0.0) ? glob[1] / glob[2] : gsmax;
-      int nbounded = 0;
-      for (int d = 0; d < dim_; ++d) nbounded += domain->periodicity[d] ? 0 : 1;
-      if (glob[0] > 0.0 && Sbulk > 0.0 && nbounded > 0) c = nbounded * (glob[3] / Sbulk) / glob[0];
-    } else {
-      c = surface_scale_;
-    }
-    last_surface_scale_ = c;
-    for (int i = 0; i < nlocal; ++i) {
-      if (!(mask[i] & groupbit)) continue;
-      const double dp = c * (s[i][COL_P] - p_ref_);
-      s[i][COL_FX] += dp * gradsurf_[6 * i + 3];
-      s[i][COL_FY] += dp * gradsurf_[6 * i + 4];
-      s[i][COL_FZ] += dp * gradsurf_[6 * i + 5];
-    }
-  }
-  if (dim_ == 2)
-    for (int i = 0; i < nlocal; ++i) s[i][COL_FZ] = 0.0;
-  ff_valid_ = false;  // apply_forces re-reads the columns
+  double glob[4], gsmax;
+  MPI_Allreduce(loc, glob, 4, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&smax, &gsmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  const double Sbulk = (glob[2] > 0.0) ? glob[1] / glob[2] : gsmax;
+  int nbounded = 0;
+  for (int d = 0; d < dim_; ++d) nbounded += domain->periodicity[d] ? 0 : 1;
+  return (glob[0] > 0.0 && Sbulk > 0.0 && nbounded > 0) ? nbounded * (glob[3] / Sbulk) / glob[0] : 1.0;
 }
 
 // Runs every step, so it reads a contiguous copy of the force columns (a 20,000-atom
 // sweep over the 17-column rows costs about a tenth of an update). Atoms are reordered
 // (exchange, sort) only on steps where the host rebuilds its neighbour lists, so the
-// copy is refreshed from the columns after every such build and after every update.
+// copy is refreshed from the columns after every such build (compute_forces writes it too).
 void FixSPPorePressure::apply_forces()
 {
   const int nlocal = atom->nlocal;

@@ -112,8 +112,7 @@ class FixSPPorePressure : public Fix {
   bool forces_valid_;
   bigint list_lastcall_;
   bool list_valid_;
-  int build_nlocal_ = -1;        // the candidate list's build: owned count, tags, positions
-  std::vector<int> build_tag_;
+  std::vector<int> build_tag_;   // the candidate list's build: tags and positions of owned + ghost
   std::vector<double> xbuild_;
   PoreSP::HalfPairList pairs_;   // half list, see sp_pairlist.h
   std::vector<int> active_;
@@ -147,22 +146,20 @@ class FixSPPorePressure : public Fix {
   bool ref_valid_;               // a reference is in place (false after setup: the next update refreshes)
   bool need_refresh_;            // neighbours moved more than tol h apart at the last update
   bool frozen_now_;              // the update in progress runs on the frozen geometry
-  int ref_nlocal_, ref_nall_;
   std::vector<double> Lsym_;     // correction L_i (6 per owned atom)
   std::vector<double> pv_;       // grad_i W_ij per pair of the compacted list (3 per pair)
   std::vector<double> pw_;       // g'/(r g^2) per pair (first-order update of the surface vectors)
   std::vector<double> aref_;     // surface vectors a_i at the reference (3 per owned atom)
   std::vector<double> diagsum_;  // sum_j Omega_j c_ij of the diffusion rows (before / S_s)
-  std::vector<double> Dprev_;    // D_i(U) at the last update
+  std::vector<double> Dprev_;    // D_i(U) at the last update (one per owned atom of the reference)
   std::vector<PoreSP::FrozenImage> fimg_;  // wall images of the strain measure
   std::vector<double> wall_ref_, dwall_ref_;  // wall / drained-wall positions at the reference
   long nrefresh_run_ = 0;        // refreshing updates in the current run (post_run line)
   long nkept_run_ = 0;           // host list rebuilds the frozen geometry survived (same indices)
-  bigint kept_lastcall_ = -1;
+  bigint kept_lastcall_ = -1;    // the host rebuild the frozen geometry was last checked against
   std::vector<int> ref_tag_;     // tags of owned + ghost atoms at the reference (index check)
-  std::vector<tagint> ref_image_;  // image flags of owned atoms at the reference
   double last_rel_ = 0.0;        // largest relative displacement / h at the last frozen update
-  int nonfinite_ = 0;            // non-finite p or force on this rank (frozen compute_forces)
+  int nonfinite_ = 0;            // non-finite p or force on this rank (compute_forces -> check_finite)
   bool p_in_sync_ = false;       // p_ holds the owned pressures (inside an update, see volumetric_strain)
   std::vector<double> ff_;       // contiguous copy of the fluid force columns (apply_forces)
   bool ff_valid_;
@@ -178,8 +175,10 @@ class FixSPPorePressure : public Fix {
   void initialize_new_atoms();
   void diffuse(double dt_total);
   void compute_forces();
+  double surface_scale();
   bool geometry_frozen();
   bool candidates_valid();
+  bool same_slots(const std::vector<int> &tags) const;
   void apply_forces();
   void enforce_pressure_bounds();
   void forward(int stage);

@@ -414,21 +414,34 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
   L.first[nl] = n;
 }
 
+// The image of source particle j across plane pl, seen from receiving particle i: if it
+// lies in i's support, r = x_i - x_j' in r and av = Omega_j (W'(|r|)/|r|) r, true.
+inline bool image_vector(const double *xi, const double *xj, double omj, const Plane &pl, const Kernel &kern,
+                         int dim, double r[3], double av[3])
+{
+  const double supp = kern.support();
+  if (std::fabs(xi[pl.axis] - pl.pos) >= supp) return false;
+  double xm[3] = {xj[0], xj[1], xj[2]};
+  xm[pl.axis] = 2.0 * pl.pos - xm[pl.axis];
+  r[0] = xi[0] - xm[0];
+  r[1] = xi[1] - xm[1];
+  r[2] = (dim == 3) ? xi[2] - xm[2] : 0.0;
+  const double rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+  if (rr >= supp * supp || rr <= 0.0) return false;
+  const double rn = std::sqrt(rr);
+  const double a = omj * kern.dWdr(rn) / rn;
+  for (int d = 0; d < 3; ++d) av[d] = a * r[d];
+  return true;
+}
+
 // Mirror-image term of source particle j for receiving particle i across plane pl
 // (see Plane and corrected_divergence), added to acc = {M (6, upper), B (9, row-major)}.
 inline void mirror_term(const double *xi, const double *ui, const double *xj, const double *uj,
                         double omj, const Plane &pl, const Kernel &kern, int dim, double *acc)
 {
-  const double supp = kern.support();
-  if (std::fabs(xi[pl.axis] - pl.pos) >= supp) return;
-  double xm[3] = {xj[0], xj[1], xj[2]};
-  xm[pl.axis] = 2.0 * pl.pos - xm[pl.axis];
-  const double r0 = xi[0] - xm[0], r1 = xi[1] - xm[1], r2 = (dim == 3) ? xi[2] - xm[2] : 0.0;
-  const double rr = r0 * r0 + r1 * r1 + r2 * r2;
-  if (rr >= supp * supp || rr <= 0.0) return;
-  const double rn = std::sqrt(rr);
-  const double a = omj * kern.dWdr(rn) / rn;
-  const double a0 = a * r0, a1 = a * r1, a2 = a * r2;
+  double r[3], av[3];
+  if (!image_vector(xi, xj, omj, pl, kern, dim, r, av)) return;
+  const double r0 = r[0], r1 = r[1], r2 = r[2], a0 = av[0], a1 = av[1], a2 = av[2];
   acc[0] -= a0 * r0; acc[1] -= a0 * r1; acc[2] -= a0 * r2;
   acc[3] -= a1 * r1; acc[4] -= a1 * r2; acc[5] -= a2 * r2;
   double um[3] = {uj[0], uj[1], (dim == 3) ? uj[2] : 0.0};
@@ -689,16 +702,9 @@ inline void frozen_images(const HalfPairList &L, const double *xs, const double 
   for (int p = 0; p < nplanes; ++p) {
     const Plane &pl = planes[p];
     for_image_pairs(L, xs, pl.axis, pl.pos, supp, [&](int a, int b) {
-      const double *xa = xs + 3 * a, *xb = xs + 3 * b;
-      if (std::fabs(xa[pl.axis] - pl.pos) >= supp) return;
-      double xm[3] = {xb[0], xb[1], xb[2]};
-      xm[pl.axis] = 2.0 * pl.pos - xm[pl.axis];
-      const double r0 = xa[0] - xm[0], r1 = xa[1] - xm[1], r2 = (dim == 3) ? xa[2] - xm[2] : 0.0;
-      const double rr = r0 * r0 + r1 * r1 + r2 * r2;
-      if (rr >= supp * supp || rr <= 0.0) return;
-      const double rn = std::sqrt(rr);
-      const double w = om[b] * kern.dWdr(rn) / rn;
-      out.push_back(FrozenImage{a, b, p, {w * r0, w * r1, w * r2}});
+      double r[3];
+      FrozenImage im{a, b, p, {0.0, 0.0, 0.0}};
+      if (image_vector(xs + 3 * a, xs + 3 * b, om[b], pl, kern, dim, r, im.av)) out.push_back(im);
     });
   }
 }
@@ -748,8 +754,8 @@ inline double frozen_div_sweep(const HalfPairList &L, const double *v, const dou
 }
 
 // D[i] = D_i(U) on the frozen geometry (see above): v the pair vectors of half_geometry
-// (pv), U the displacement since x_ref of owned + ghost atoms (3 per atom), du[p] the normal displacement of plane p since
-// x_ref, img the wall images of frozen_images, Lsym the 6 entries {L00, L01, L02, L11,
+// (pv), U the displacement since x_ref of owned + ghost atoms (3 per atom), du[p] the
+// normal displacement of plane p since x_ref, img the wall images of frozen_images, Lsym the 6 entries {L00, L01, L02, L11,
 // L12, L22} per owned atom (half_divergence_diag at the refresh), acc scratch of 6 per
 // owned atom. Returns the largest squared relative displacement of a pair or image.
 inline double frozen_divergence(const HalfPairList &L, const double *v, const double *om, const double *U,
