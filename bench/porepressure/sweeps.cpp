@@ -3,8 +3,9 @@
 // Reads the bench pack's positions (pack.xyzr, written by run.sh), builds the fix's
 // half pair list at 2h + skin as the fix does on one rank, and times the per-update
 // sweeps (geometry + S, divergence + diffusion diagonal, diffusion apply, force terms)
-// and the pair build, and the two sweeps that replace them on the frozen geometry
-// (geometry_tol: frozen divergence, frozen force terms). Each is repeated REPS times; the minimum is reported, because on
+// and the pair build, and on the frozen geometry (geometry_tol) the pass of a refresh
+// that folds the reference into per-pair coefficients and the two sweeps that replace
+// the per-update ones (strain + surface change, interior force). Each is repeated REPS times; the minimum is reported, because on
 // a shared 2-core machine other work only ever adds time. Between two updates of a
 // real run the DEM steps evict the fix's arrays; with flush = 1 a 64 MB buffer is swept
 // before each timed call to reproduce that (measured: warm and cold differ little, the
@@ -60,7 +61,8 @@ int main(int argc, char **argv)
   const double eta2 = eta2_factor() * k.h * k.h, skin = 1e-4;
   std::vector<int> active(n, 1);
   std::vector<double> vol(n), S(n), om(n), ss(n, 1e-6), p(n), u(3 * n), acc(16 * n), div(n), diag(n),
-      lap(n), ga(6 * n), Lsym(6 * n), diagsum(n), D(n), pv, pw, aref(3 * n);
+      lap(n), ga(6 * n), Lsym(6 * n), diagsum(n), D(n), pw, dA(3 * n), fint(3 * n);
+  FrozenPairs<float> fp;
   for (int i = 0; i < n; ++i) {
     vol[i] = 4.0 / 3.0 * M_PI * rad[i] * rad[i] * rad[i];
     p[i] = 1e3 * std::sin(300.0 * xs[3 * i]);
@@ -68,10 +70,10 @@ int main(int argc, char **argv)
   }
   HalfPairList L;
   struct T { const char *name; double best, sum; };
-  const int NT = 7;
+  const int NT = 8;
   T t[NT] = {{"pair build", 1e30, 0}, {"geometry+S", 1e30, 0}, {"divergence+diag", 1e30, 0},
-            {"diffusion apply", 1e30, 0}, {"force terms", 1e30, 0}, {"frozen div", 1e30, 0},
-            {"frozen force", 1e30, 0}};
+            {"diffusion apply", 1e30, 0}, {"force terms", 1e30, 0}, {"frozen strain", 1e30, 0},
+            {"frozen force", 1e30, 0}, {"frozen pair data", 1e30, 0}};
   double mx = 0.0;
   for (int rep = 0; rep < reps; ++rep) {
     double t0;
@@ -80,7 +82,7 @@ int main(int argc, char **argv)
     t0 = now(); L.build(n, n, xs.data(), active.data(), k.support() + skin); stop(0);
     if (flush) flush_caches();
     t0 = now(); half_geometry(L, xs.data(), k, eta2, 1.0, vol.data(), S.data()); stop(1);
-    half_geometry(L, xs.data(), k, eta2, 1.0, vol.data(), S.data(), &pv, &pw);  // as at a refresh (untimed)
+    half_geometry(L, xs.data(), k, eta2, 1.0, vol.data(), S.data(), &pw);  // as at a refresh (untimed)
     for (int i = 0; i < n; ++i) om[i] = vol[i] / S[i];
     if (flush) flush_caches();
     t0 = now();
@@ -92,14 +94,11 @@ int main(int argc, char **argv)
     if (flush) flush_caches();
     t0 = now(); half_force_terms(L, xs.data(), om.data(), p.data(), ga.data()); stop(4);
     if (flush) flush_caches();
-    t0 = now();
-    mx = frozen_divergence(L, pv.data(), om.data(), u.data(), 3, NULL, 0, NULL, NULL, Lsym.data(), acc.data(),
-                           D.data());
-    stop(5);
+    t0 = now(); frozen_pair_data(L, xs.data(), pw.data(), om.data(), Lsym.data(), fp); stop(7);
     if (flush) flush_caches();
-    t0 = now();
-    frozen_force_terms(L, pv.data(), pw.data(), om.data(), p.data(), u.data(), aref.data(), ga.data());
-    stop(6);
+    t0 = now(); mx = frozen_strain_surface(L, fp, u.data(), NULL, 0, NULL, NULL, D.data(), dA.data()); stop(5);
+    if (flush) flush_caches();
+    t0 = now(); frozen_interior_force(L, fp, p.data(), fint.data()); stop(6);
   }
   const double npairs = L.first[n];
   std::printf("atoms %d, h = %g, pairs in support %.0f (%.1f per atom), candidates %zu, reps %d, %s caches\n", n,
@@ -112,8 +111,8 @@ int main(int argc, char **argv)
     std::printf("%-16s min %7.3f ms  mean %7.3f ms  %6.2f ns/pair\n", q.name, 1e3 * q.best, 1e3 * q.sum / reps,
                 1e9 * q.best / npairs);
   std::printf("%-16s min %7.3f ms (one update with one diffusion sub-step, without the build)\n", "sum", 1e3 * tot);
-  std::printf("%-16s min %7.3f ms (frozen div + apply + frozen force)\n", "sum frozen", 1e3 * tfrozen);
-  // on the same geometry the frozen divergence is the full one (same sums, fewer of them)
+  std::printf("%-16s min %7.3f ms (frozen strain + apply + frozen force)\n", "sum frozen", 1e3 * tfrozen);
+  // on the same geometry the frozen divergence is the full one (float coefficients)
   double dd = 0.0, dn = 0.0;
   for (int i = 0; i < n; ++i) { dd = std::max(dd, std::fabs(D[i] - div[i])); dn = std::max(dn, std::fabs(div[i])); }
   std::printf("frozen vs full divergence: max difference %.3g of max |div| %.3g; max relative displacement %.3g h\n",

@@ -623,10 +623,10 @@ void FixSPPorePressure::volumetric_strain(double dtc)
   if (frozen_now_) {
     // the divergence of the displacement since the reference, on the reference
     // geometry; the interval's strain is its change since the last update
-    divacc_.resize(6 * static_cast<size_t>(nlocal));
-    const double mx = PoreSP::frozen_divergence(pairs_, pv_.data(), om_.data(), u_.data(), dim_, fimg_.data(),
-                                                fimg_.size(), planes.data(), du_ref.data(), Lsym_.data(),
-                                                divacc_.data(), div_.data());
+    // geometry, and in the same pass the surface vectors' change for compute_forces
+    dA_.resize(3 * static_cast<size_t>(nlocal));
+    const double mx = PoreSP::frozen_strain_surface(pairs_, fpairs_, u_.data(), fimg_.data(), fimg_.size(),
+                                                    planes.data(), du_ref.data(), div_.data(), dA_.data());
     for (int i = 0; i < nlocal; ++i) {
       const double D = div_[i];
       div_[i] = D - Dprev_[i];
@@ -653,7 +653,8 @@ void FixSPPorePressure::volumetric_strain(double dtc)
     if (keep) {
       fimg_.clear();
       PoreSP::frozen_images(pairs_, xs_.data(), om_.data(), planes.data(), static_cast<int>(planes.size()),
-                            kernel_, dim_, fimg_);
+                            kernel_, dim_, Lsym_.data(), fimg_);
+      PoreSP::frozen_pair_data(pairs_, xs_.data(), pw_.data(), om_.data(), Lsym_.data(), fpairs_);
       wall_ref_.resize(walls_.size());
       for (size_t k = 0; k < walls_.size(); ++k) wall_ref_[k] = planes[k].pos;
     }
@@ -743,8 +744,7 @@ void FixSPPorePressure::refresh_geometry(bool force_rebuild)
   const double kc = k0_ / mu_;
   S_.resize(nlocal);
   PoreSP::half_geometry(pairs_, xs_.data(), kernel_, eta2_, kozeny_ ? 1.0 : PoreSP::harmonic(kc, kc),
-                        vol_.data(), S_.data(), geometry_tol_ > 0.0 ? &pv_ : NULL,
-                        geometry_tol_ > 0.0 ? &pw_ : NULL);
+                        vol_.data(), S_.data(), geometry_tol_ > 0.0 ? &pw_ : NULL);
   ss_.assign(nlocal, 0.0);
   double **s = store_;
   for (int i = 0; i < nlocal; ++i) {
@@ -993,11 +993,11 @@ void FixSPPorePressure::compute_forces()
   const int *mask = atom->mask;
   double **s = store_;
   if (frozen_now_) {
-    // the interior gradient on the reference geometry, the surface vectors to first
-    // order in the displacement since the reference (u_, from volumetric_strain), their
-    // scale c that of the reference (sp_operators.h: frozen_force_terms)
-    PoreSP::frozen_force_terms(pairs_, pv_.data(), pw_.data(), om_.data(), p_.data(), u_.data(), aref_.data(),
-                               gradsurf_.data());
+    // the interior force on the reference geometry; the surface vectors are the
+    // reference's plus their first-order change (dA_, from volumetric_strain), their
+    // scale c that of the reference (sp_operators.h: frozen_pair_data)
+    fint_.resize(3 * static_cast<size_t>(nlocal));
+    PoreSP::frozen_interior_force(pairs_, fpairs_, p_.data(), fint_.data());
   } else {
     // interior gradient (difference form) and surface vector of all owned particles
     gradsurf_.resize(6 * static_cast<size_t>(nlocal));
@@ -1012,11 +1012,20 @@ void FixSPPorePressure::compute_forces()
   for (int i = 0; i < nlocal; ++i) {
     double F[3] = {0.0, 0.0, 0.0};
     if (mask[i] & groupbit) {
-      const double *G = &gradsurf_[6 * i], *a = G + 3;
-      const double om = s[i][COL_OMEGA], p = s[i][COL_P], dp = c * (p - p_ref_);
-      for (int d = 0; d < dim_; ++d) {
-        F[d] = -om * G[d];
-        if (symmetric_gradient_) F[d] += dp * a[d];
+      const double p = s[i][COL_P], dp = c * (p - p_ref_);
+      if (frozen_now_) {
+        const double *Fi = &fint_[3 * i], *a0 = &aref_[3 * i], *da = &dA_[3 * i];
+        for (int d = 0; d < dim_; ++d) {
+          F[d] = Fi[d];
+          if (symmetric_gradient_) F[d] += dp * (a0[d] + da[d]);
+        }
+      } else {
+        const double *G = &gradsurf_[6 * i], *a = G + 3;
+        const double om = s[i][COL_OMEGA];
+        for (int d = 0; d < dim_; ++d) {
+          F[d] = -om * G[d];
+          if (symmetric_gradient_) F[d] += dp * a[d];
+        }
       }
       if (!(std::isfinite(p) && std::isfinite(F[0]) && std::isfinite(F[1]) && std::isfinite(F[2]))) ++bad;
     }
@@ -1340,5 +1349,7 @@ double FixSPPorePressure::memory_usage()
 {
   double bytes = static_cast<double>(atom->nmax) * NCOL * sizeof(double);
   bytes += pairs_.cj.capacity() * sizeof(int) + pairs_.j.capacity() * (sizeof(int) + 2 * sizeof(double));
+  bytes += pw_.capacity() * sizeof(double) +
+           (fpairs_.strain.capacity() + fpairs_.force.capacity()) * sizeof(float);
   return bytes;
 }

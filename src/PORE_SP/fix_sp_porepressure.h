@@ -146,10 +146,12 @@ class FixSPPorePressure : public Fix {
   bool ref_valid_;               // a reference is in place (false after setup: the next update refreshes)
   bool need_refresh_;            // neighbours moved more than tol h apart at the last update
   bool frozen_now_;              // the update in progress runs on the frozen geometry
-  std::vector<double> Lsym_;     // correction L_i (6 per owned atom)
-  std::vector<double> pv_;       // grad_i W_ij per pair of the compacted list (3 per pair)
-  std::vector<double> pw_;       // g'/(r g^2) per pair (first-order update of the surface vectors)
+  std::vector<double> Lsym_;     // correction L_i at the refresh (6 per owned atom)
+  std::vector<double> pw_;       // g'/(r g^2) per pair at the refresh (first-order surface vectors)
+  PoreSP::FrozenPairs<float> fpairs_;  // per-pair coefficients of the reference (sp_operators.h)
   std::vector<double> aref_;     // surface vectors a_i at the reference (3 per owned atom)
+  std::vector<double> dA_;       // their change since (3 per owned atom, from the strain sweep)
+  std::vector<double> fint_;     // interior fluid force -Omega_i G_i of a frozen update (3 per owned atom)
   std::vector<double> diagsum_;  // sum_j Omega_j c_ij of the diffusion rows (before / S_s)
   std::vector<double> Dprev_;    // D_i(U) at the last update (one per owned atom of the reference)
   std::vector<PoreSP::FrozenImage> fimg_;  // wall images of the strain measure

@@ -350,13 +350,10 @@ inline void zero_rows(double *acc, int width, int &zeroed, int upto)
 // Geometry + solid fraction in one sweep over the candidates: keeps the pairs inside
 // the support (compacted into L.j/g/c; skin-shell pairs add exactly zero to every sum),
 // stores g = W'/r and c = cscale * lap_ij, and S_i = V_i W(0) + sum_j V_j W_ij.
-// With pv (frozen geometry, see below) also grad_i W_ij = g (x_i - x_j), 3 per pair:
-// the frozen sweeps read them instead of gathering positions (measured 15-20% faster
-// on the bench pack, for 24 bytes per pair); and in pw, g'(r) / (r g^2), so that a
-// change dr of x_i - x_j changes v = g r by g dr + pw (v . dr) v (frozen_force_terms).
+// With pw (frozen geometry, see below) also g'(r) / (r g^2) per pair, so that a change
+// dr of x_i - x_j changes v = g r by g dr + pw (v . dr) v (frozen_pair_data).
 inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern, double eta2,
-                          double cscale, const double *vol, double *S, std::vector<double> *pv = nullptr,
-                          std::vector<double> *pw = nullptr)
+                          double cscale, const double *vol, double *S, std::vector<double> *pw = nullptr)
 {
   const int nl = L.nlocal;
   const double cut2 = kern.support() * kern.support();
@@ -364,9 +361,8 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
   for (int i = 0; i < nl; ++i) S[i] = vol[i] * W0;
   int *jj = L.j.data();
   double *gg = L.g.data(), *cc = L.c.data();
-  if (pv) pv->resize(3 * L.cj.size());
   if (pw) pw->resize(L.cj.size());
-  double *vv = pv ? pv->data() : nullptr, *ww = pw ? pw->data() : nullptr;
+  double *ww = pw ? pw->data() : nullptr;
   int n = 0;
   for (int i = 0; i < nl; ++i) {
     L.first[i] = n;
@@ -383,11 +379,6 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
       jj[n] = k;
       gg[n] = g;
       cc[n] = cscale * laplacian_weight(g, r2, eta2);
-      if (vv) {
-        vv[3 * static_cast<size_t>(n)] = g * dx;
-        vv[3 * static_cast<size_t>(n) + 1] = g * dy;
-        vv[3 * static_cast<size_t>(n) + 2] = g * dz;
-      }
       if (ww) ww[n] = (r > 0.0 && g != 0.0) ? kern.dgdr(r) / (r * g * g) : 0.0;
       ++n;
       si += vol[k] * w;
@@ -686,162 +677,202 @@ inline void half_force_terms(const HalfPairList &L, const double *xs, const doub
 // |U_j - U_i| of two neighbours (or of a particle and a wall image) exceeds tol h.
 // A rigid motion of the whole pack moves nothing relative and needs no refresh.
 
+// Everything a frozen update needs is linear in U (strain, surface-vector change) or in
+// p (gradient) with coefficients of the reference, so frozen_pair_data folds Omega and
+// L_i into per-pair vectors once per refresh (FrozenPairs) and the two frozen sweeps
+// are dot products. The refresh pays one extra pass over the pairs; every frozen update
+// saves the per-pair products with Omega_j, Omega_i and L (measured on the bench pack:
+// strain + surface change 1.9 ms and gradient 0.7 ms, against 1.9 ms and 2.1 ms for the
+// divergence and force sweeps that multiplied them in at every update).
+//
 // A wall image pair of the strain measure on the reference geometry: in row i, the
-// image of j across plane `plane`, with av = Omega_j (W'(r)/r) r, r = x_i - x_j' (the
-// vector mirror_term multiplies by the displacement difference).
+// image of j across plane `plane`, with la = L_i av, av = Omega_j (W'(r)/r) r and
+// r = x_i - x_j' (mirror_term's vector, with the correction folded in).
 struct FrozenImage {
   int i, j, plane;
-  double av[3];
+  double la[3];
 };
 
+// The wall images of the reference (after half_divergence_diag, which gives Lsym).
 template <class Out>
 inline void frozen_images(const HalfPairList &L, const double *xs, const double *om, const Plane *planes,
-                          int nplanes, const Kernel &kern, int dim, Out &out)
+                          int nplanes, const Kernel &kern, int dim, const double *Lsym, Out &out)
 {
   const double supp = kern.support();
   for (int p = 0; p < nplanes; ++p) {
     const Plane &pl = planes[p];
     for_image_pairs(L, xs, pl.axis, pl.pos, supp, [&](int a, int b) {
-      double r[3];
+      double r[3], av[3];
+      if (!image_vector(xs + 3 * a, xs + 3 * b, om[b], pl, kern, dim, r, av)) return;
       FrozenImage im{a, b, p, {0.0, 0.0, 0.0}};
-      if (image_vector(xs + 3 * a, xs + 3 * b, om[b], pl, kern, dim, r, im.av)) out.push_back(im);
+      const double *l = Lsym + 6 * static_cast<size_t>(a);
+      im.la[0] = l[0] * av[0] + l[1] * av[1] + l[2] * av[2];
+      im.la[1] = l[1] * av[0] + l[3] * av[1] + l[4] * av[2];
+      im.la[2] = l[2] * av[0] + l[4] * av[1] + l[5] * av[2];
+      out.push_back(im);
     });
   }
 }
 
-// Pair loop of frozen_divergence: per atom the 6 sums of the symmetric part of B,
-// {B00, B11, B22, B01 + B10, B02 + B20, B12 + B21} (tr(L B) needs no more, L being
-// symmetric). Returns max |U_k - U_i|^2 over the pairs. (The surface vectors' change
-// needs the same U_k - U_i, but joined to this loop it ran 12% slower than in
-// frozen_force_terms: too many sums for the registers.)
-template <bool D3>
-inline double frozen_div_sweep(const HalfPairList &L, const double *v, const double *om, const double *U,
-                               double *acc)
+// Per-pair coefficients of the frozen geometry, for pair m = (i, k) of the compacted
+// list, v = grad_i W_ik = g (x_i - x_k) on the reference:
+//  strain[6m ..]: Omega_k L_i v (row i) and Omega_i L_k v (row k; 0 for a ghost k, whose
+//    row is on its own rank). D_i(U) = tr(L_i B_i) = sum_k Omega_k (U_k - U_i) . L_i v
+//    (L symmetric); row k sees -v and U_i - U_k, the same product, with Omega_i L_k.
+//  force[5m ..]: q = -Omega_i Omega_k v, G2 = -2 Omega_i Omega_k g,
+//    P2 = -2 pw / (Omega_i Omega_k). The interior force -Omega_i G_i is then
+//    sum_k (p_k - p_i) q, the same term in row k (both signs flip); the change of the
+//    surface vector a_i = -2 Omega_i sum_k Omega_k v is, to first order in r = U_i - U_k,
+//    sum_k G2 r + P2 (q . r) q (= -2 Omega_i Omega_k (g r + pw (v . r) v)), the opposite
+//    term in row k.
+//    Why the surface vector is not simply frozen: it multiplies the full excess pressure
+//    p_i - p_ref, so the small change of the kernel sums while neighbours move is a
+//    sizeable force; held constant and then reset at each refresh, it kicked the pack in
+//    steps (measured in the sealed box of pp_skempton: kinetic energy 20-40 times that
+//    of the run with a new geometry every update, LIGGGHTS rebuilt its lists 79 instead
+//    of 21 times). Updated to first order, the step at a refresh is second order in the
+//    relative displacement (unit test Frozen.SurfaceVectorsFirstOrder) and the box
+//    behaves as with a new geometry. The interior gradient multiplies pressure
+//    differences only and stays frozen.
+// R is the storage type: the fix stores float. The coefficients are those of a geometry
+// that is itself only kept to the tolerance tol h (1e-3 .. 1e-1 of the kernel sums),
+// so their 6e-8 relative rounding is far below what freezing them costs, while the
+// sums run in double; float halves the 88 bytes per pair that these arrays would take
+// in double (the sweeps' speed is the same: measured, they are bound by arithmetic).
+// The unit tests check the sweeps in double to round-off and the float store against it.
+template <class R>
+struct FrozenPairs {
+  std::vector<R> strain;  // 6 per pair
+  std::vector<R> force;   // 5 per pair
+};
+
+template <class R>
+inline void frozen_pair_data(const HalfPairList &L, const double *xs, const double *pw, const double *om,
+                             const double *Lsym, FrozenPairs<R> &out)
+{
+  const int nl = L.nlocal;
+  const size_t np = L.size() > 0 ? static_cast<size_t>(L.first[nl]) : 0;
+  out.strain.resize(6 * np);
+  out.force.resize(5 * np);
+  auto Lv = [Lsym](int i, const double v[3], R *o) {
+    const double *l = Lsym + 6 * static_cast<size_t>(i);
+    o[0] = static_cast<R>(l[0] * v[0] + l[1] * v[1] + l[2] * v[2]);
+    o[1] = static_cast<R>(l[1] * v[0] + l[3] * v[1] + l[4] * v[2]);
+    o[2] = static_cast<R>(l[2] * v[0] + l[4] * v[1] + l[5] * v[2]);
+  };
+  for (int i = 0; i < nl; ++i) {
+    const int mm = L.mid[i], e = L.first[i + 1];
+    for (int m = L.first[i]; m < e; ++m) {
+      const int k = L.j[m];
+      const double g = L.g[m];
+      const double v[3] = {g * (xs[3 * i] - xs[3 * k]), g * (xs[3 * i + 1] - xs[3 * k + 1]),
+                           g * (xs[3 * i + 2] - xs[3 * k + 2])};
+      const double vk[3] = {om[k] * v[0], om[k] * v[1], om[k] * v[2]};
+      R *sm = &out.strain[6 * static_cast<size_t>(m)];
+      Lv(i, vk, sm);
+      if (m < mm) {
+        const double vi[3] = {om[i] * v[0], om[i] * v[1], om[i] * v[2]};
+        Lv(k, vi, sm + 3);
+      } else {
+        sm[3] = sm[4] = sm[5] = R(0);
+      }
+      const double w = om[i] * om[k];
+      R *fm = &out.force[5 * static_cast<size_t>(m)];
+      for (int d = 0; d < 3; ++d) fm[d] = static_cast<R>(-w * v[d]);
+      fm[3] = static_cast<R>(-2.0 * w * g);
+      fm[4] = static_cast<R>(-2.0 * pw[m] / w);
+    }
+  }
+}
+
+// First frozen sweep, at the strain step: D[i] = D_i(U) on the frozen geometry (U the
+// displacement since the reference, 3 per owned + ghost atom; du[p] the normal
+// displacement of plane p since the reference, img its wall images) and dA[3 i ..] the
+// first-order change of the surface vectors (frozen_pair_data). Both need U_k - U_i
+// per pair, so one pass serves them. Returns the largest squared relative displacement
+// |U_k - U_i|^2 of a pair or image, which decides the refresh.
+template <class R>
+inline double frozen_strain_surface(const HalfPairList &L, const FrozenPairs<R> &F, const double *U,
+                                    const FrozenImage *img, size_t nimg, const Plane *planes, const double *du,
+                                    double *D, double *dA)
 {
   const int nl = L.nlocal;
   const int *jj = L.j.data();
-  int zeroed = -1;
+  const R *sa = F.strain.data(), *fa = F.force.data();
+  int z1 = -1, z3 = -1;
   double mx = 0.0;
   for (int i = 0; i < nl; ++i) {
-    const int f = L.first[i], mm = L.mid[i], e = L.first[i + 1];
-    zero_rows(acc, 6, zeroed, L.jmax[i]);
-    const double omi = om[i];
-    const double ui0 = U[3 * i], ui1 = U[3 * i + 1], ui2 = D3 ? U[3 * i + 2] : 0.0;
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0, s5 = 0.0;
-    for (int m = f; m < e; ++m) {
+    zero_rows(D, 1, z1, L.jmax[i]);
+    zero_rows(dA, 3, z3, L.jmax[i]);
+    const int mm = L.mid[i], e = L.first[i + 1];
+    const double u0 = U[3 * i], u1 = U[3 * i + 1], u2 = U[3 * i + 2];
+    double s = 0.0, a0 = 0.0, a1 = 0.0, a2 = 0.0;
+    for (int m = L.first[i]; m < e; ++m) {
       const int k = jj[m];
-      const double *vm = v + 3 * static_cast<size_t>(m);
-      const double v0 = vm[0], v1 = vm[1], v2 = D3 ? vm[2] : 0.0;
-      const double d0 = U[3 * k] - ui0, d1 = U[3 * k + 1] - ui1, d2 = D3 ? U[3 * k + 2] - ui2 : 0.0;
-      const double t0 = d0 * v0, t1 = d1 * v1, t2 = d2 * v2, t3 = d0 * v1 + d1 * v0, t4 = d0 * v2 + d2 * v0,
-                   t5 = d1 * v2 + d2 * v1;
-      const double w = om[k];
-      s0 += w * t0; s1 += w * t1; s2 += w * t2; s3 += w * t3; s4 += w * t4; s5 += w * t5;
+      const R *sm = sa + 6 * static_cast<size_t>(m), *fm = fa + 5 * static_cast<size_t>(m);
+      const double d0 = U[3 * k] - u0, d1 = U[3 * k + 1] - u1, d2 = U[3 * k + 2] - u2;
+      const double q0 = fm[0], q1 = fm[1], q2 = fm[2];
+      // d = -r: e = -(G2 r + P2 (q . r) q)
+      const double c = fm[4] * (q0 * d0 + q1 * d1 + q2 * d2), G2 = fm[3];
+      const double e0 = G2 * d0 + c * q0, e1 = G2 * d1 + c * q1, e2 = G2 * d2 + c * q2;
+      s += d0 * sm[0] + d1 * sm[1] + d2 * sm[2];
+      a0 -= e0; a1 -= e1; a2 -= e2;
       if (m < mm) {
-        double *ak = acc + 6 * static_cast<size_t>(k);
-        ak[0] += omi * t0; ak[1] += omi * t1; ak[2] += omi * t2;
-        ak[3] += omi * t3; ak[4] += omi * t4; ak[5] += omi * t5;
+        D[k] += d0 * sm[3] + d1 * sm[4] + d2 * sm[5];
+        double *ak = dA + 3 * static_cast<size_t>(k);
+        ak[0] += e0; ak[1] += e1; ak[2] += e2;
       }
       // a compare, not std::fmax: fmax's NaN rules make it a library call in the hot loop
       const double rel = d0 * d0 + d1 * d1 + d2 * d2;
       mx = (rel > mx) ? rel : mx;
     }
-    double *ai = acc + 6 * static_cast<size_t>(i);
-    ai[0] += s0; ai[1] += s1; ai[2] += s2; ai[3] += s3; ai[4] += s4; ai[5] += s5;
+    D[i] += s;
+    double *ai = dA + 3 * static_cast<size_t>(i);
+    ai[0] += a0; ai[1] += a1; ai[2] += a2;
   }
-  zero_rows(acc, 6, zeroed, nl - 1);
-  return mx;
-}
-
-// D[i] = D_i(U) on the frozen geometry (see above): v the pair vectors of half_geometry
-// (pv), U the displacement since x_ref of owned + ghost atoms (3 per atom), du[p] the
-// normal displacement of plane p since x_ref, img the wall images of frozen_images, Lsym the 6 entries {L00, L01, L02, L11,
-// L12, L22} per owned atom (half_divergence_diag at the refresh), acc scratch of 6 per
-// owned atom. Returns the largest squared relative displacement of a pair or image.
-inline double frozen_divergence(const HalfPairList &L, const double *v, const double *om, const double *U,
-                                int dim, const FrozenImage *img, size_t nimg, const Plane *planes,
-                                const double *du, const double *Lsym, double *acc, double *D)
-{
-  const int nl = L.nlocal;
-  double mx = (dim == 3) ? frozen_div_sweep<true>(L, v, om, U, acc) : frozen_div_sweep<false>(L, v, om, U, acc);
+  zero_rows(D, 1, z1, nl - 1);
+  zero_rows(dA, 3, z3, nl - 1);
   for (size_t t = 0; t < nimg; ++t) {
     const FrozenImage &im = img[t];
-    const int ax = planes[im.plane].axis;
-    double um[3] = {U[3 * im.j], U[3 * im.j + 1], (dim == 3) ? U[3 * im.j + 2] : 0.0};
-    um[ax] = du[im.plane];
-    const double d0 = um[0] - U[3 * im.i], d1 = um[1] - U[3 * im.i + 1],
-                 d2 = (dim == 3) ? um[2] - U[3 * im.i + 2] : 0.0;
-    const double *v = im.av;
-    double *a = acc + 6 * static_cast<size_t>(im.i);
-    a[0] += d0 * v[0]; a[1] += d1 * v[1]; a[2] += d2 * v[2];
-    a[3] += d0 * v[1] + d1 * v[0]; a[4] += d0 * v[2] + d2 * v[0]; a[5] += d1 * v[2] + d2 * v[1];
+    double um[3] = {U[3 * im.j], U[3 * im.j + 1], U[3 * im.j + 2]};
+    um[planes[im.plane].axis] = du[im.plane];
+    const double d0 = um[0] - U[3 * im.i], d1 = um[1] - U[3 * im.i + 1], d2 = um[2] - U[3 * im.i + 2];
+    D[im.i] += d0 * im.la[0] + d1 * im.la[1] + d2 * im.la[2];
     const double rel = d0 * d0 + d1 * d1 + d2 * d2;
     mx = (rel > mx) ? rel : mx;
   }
-  for (int i = 0; i < nl; ++i) {
-    const double *s = acc + 6 * static_cast<size_t>(i), *l = Lsym + 6 * static_cast<size_t>(i);
-    D[i] = s[0] * l[0] + s[1] * l[3] + s[2] * l[5] + s[3] * l[1] + s[4] * l[2] + s[5] * l[4];
-  }
   return mx;
 }
 
-// The force terms on the frozen geometry, into ga[6 i ..]: G_i = sum_j Omega_j (p_j -
-// p_i) v_ij (interior gradient, as half_force_terms, from the reference pair vectors v)
-// and the surface vector a_i to first order in the displacement U since the reference:
-//   a_i = a_i,ref - 2 Omega_i sum_j Omega_j dv_ij,  dv = g dr + pw (v . dr) v,
-// dr = U_i - U_j (pv, pw of half_geometry), with a_ref in aref[3 i ..]. Why a is not
-// simply frozen: it multiplies the full excess pressure p_i - p_ref, so the small change
-// of the kernel sums while neighbours move is a sizeable force; held constant and then
-// reset at each refresh, it kicked the pack in steps (measured in the sealed box of
-// pp_skempton: kinetic energy 20-40 times that of the run with a new geometry every
-// update, LIGGGHTS rebuilt its lists 79 instead of 21 times). Updated to first order,
-// the step at a refresh is second order in the relative displacement (unit test
-// Frozen.SurfaceVectorsFirstOrder) and the box behaves as with a new geometry. The
-// interior gradient multiplies pressure differences only and stays frozen.
-inline void frozen_force_terms(const HalfPairList &L, const double *v, const double *pw, const double *om,
-                               const double *p, const double *U, const double *aref, double *ga)
+// Second frozen sweep, at the force step: Fi[3 i ..] = -Omega_i G_i, the interior force
+// of the difference-form gradient G_i = sum_j Omega_j (p_j - p_i) v_ij on the reference.
+template <class R>
+inline void frozen_interior_force(const HalfPairList &L, const FrozenPairs<R> &F, const double *p, double *Fi)
 {
   const int nl = L.nlocal;
   const int *jj = L.j.data();
-  const double *gg = L.g.data();
+  const R *fa = F.force.data();
   int zeroed = -1;
   for (int i = 0; i < nl; ++i) {
-    zero_rows(ga, 6, zeroed, L.jmax[i]);
-    const double pi = p[i], omi = om[i];
-    const double ui0 = U[3 * i], ui1 = U[3 * i + 1], ui2 = U[3 * i + 2];
-    double g0 = 0.0, g1 = 0.0, g2 = 0.0, s0 = 0.0, s1 = 0.0, s2 = 0.0;
+    zero_rows(Fi, 3, zeroed, L.jmax[i]);
+    const double pi = p[i];
+    double g0 = 0.0, g1 = 0.0, g2 = 0.0;
     const int mm = L.mid[i], e = L.first[i + 1];
     for (int m = L.first[i]; m < e; ++m) {
       const int k = jj[m];
-      const double *vm = v + 3 * static_cast<size_t>(m);
-      const double v0 = vm[0], v1 = vm[1], v2 = vm[2];
+      const R *fm = fa + 5 * static_cast<size_t>(m);
       const double dp = p[k] - pi;
-      const double t0 = v0 * dp, t1 = v1 * dp, t2 = v2 * dp;
-      const double r0 = ui0 - U[3 * k], r1 = ui1 - U[3 * k + 1], r2 = ui2 - U[3 * k + 2];
-      const double g = gg[m], c = pw[m] * (v0 * r0 + v1 * r1 + v2 * r2);
-      const double d0 = g * r0 + c * v0, d1 = g * r1 + c * v1, d2 = g * r2 + c * v2;
-      const double w = om[k];
-      g0 += w * t0; g1 += w * t1; g2 += w * t2;
-      s0 += w * d0; s1 += w * d1; s2 += w * d2;
+      const double t0 = fm[0] * dp, t1 = fm[1] * dp, t2 = fm[2] * dp;
+      g0 += t0; g1 += t1; g2 += t2;
       if (m < mm) {
-        double *gk = ga + 6 * static_cast<size_t>(k);
-        gk[0] += omi * t0; gk[1] += omi * t1; gk[2] += omi * t2;
-        gk[3] -= omi * d0; gk[4] -= omi * d1; gk[5] -= omi * d2;
+        double *gk = Fi + 3 * static_cast<size_t>(k);
+        gk[0] += t0; gk[1] += t1; gk[2] += t2;
       }
     }
-    double *gi = ga + 6 * static_cast<size_t>(i);
+    double *gi = Fi + 3 * static_cast<size_t>(i);
     gi[0] += g0; gi[1] += g1; gi[2] += g2;
-    gi[3] += s0; gi[4] += s1; gi[5] += s2;
   }
-  zero_rows(ga, 6, zeroed, nl - 1);
-  for (int i = 0; i < nl; ++i) {
-    const double f = -2.0 * om[i];
-    double *gi = ga + 6 * static_cast<size_t>(i);
-    const double *a0 = aref + 3 * static_cast<size_t>(i);
-    gi[3] = a0[0] + f * gi[3];
-    gi[4] = a0[1] + f * gi[4];
-    gi[5] = a0[2] + f * gi[5];
-  }
+  zero_rows(Fi, 3, zeroed, nl - 1);
 }
 
 }  // namespace PoreSP

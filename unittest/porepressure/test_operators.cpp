@@ -489,8 +489,10 @@ struct FrozenSetup {
   Lattice lat;
   Kernel k;
   HalfPairList H;
-  std::vector<double> xs, S, om, ss, Lsym, diagsum, acc, div, diag, pv, pw;
+  std::vector<double> xs, S, om, ss, Lsym, diagsum, acc, div, diag, pw;
   std::vector<FrozenImage> img;
+  FrozenPairs<double> fp;  // the sweeps verified in double
+  FrozenPairs<float> ff;   // the fix's store
   FrozenSetup(int d, int nside, int nghost, const Plane *pl, int npl)
       : dim(d), lat(nside, 1.0e-3, d), k(KERNEL_WENDLAND_C2, d, 1.3e-3)
   {
@@ -505,7 +507,7 @@ struct FrozenSetup {
       for (int q = 0; q < 3; ++q) xs[3 * i + q] = lat.x[i][q];
     H.build(nl, nall, xs.data(), lat.active.data(), k.support() + 0.1e-3);
     S.resize(nl);
-    half_geometry(H, xs.data(), k, eta2_factor() * k.h * k.h, 1.0, lat.vol.data(), S.data(), &pv, &pw);
+    half_geometry(H, xs.data(), k, eta2_factor() * k.h * k.h, 1.0, lat.vol.data(), S.data(), &pw);
     om.resize(nall);
     ss.resize(nall);
     for (int i = 0; i < nall; ++i) {
@@ -521,14 +523,24 @@ struct FrozenSetup {
     diag.resize(nl);
     half_divergence_diag(H, xs.data(), om.data(), u0.data(), d, pl, npl, k, NULL, ss.data(), acc.data(),
                          div.data(), diag.data(), Lsym.data(), diagsum.data());
-    frozen_images(H, xs.data(), om.data(), pl, npl, k, d, img);
+    frozen_images(H, xs.data(), om.data(), pl, npl, k, d, Lsym.data(), img);
+    pair_data();
   }
-  double D(const std::vector<double> &U, const Plane *pl, const double *du, std::vector<double> &out)
+  void pair_data()
+  {
+    frozen_pair_data(H, xs.data(), pw.data(), om.data(), Lsym.data(), fp);
+    frozen_pair_data(H, xs.data(), pw.data(), om.data(), Lsym.data(), ff);
+  }
+  // D_i(U) into out (and the surface vectors' change into dA); float: the fix's store
+  double D(const std::vector<double> &U, const Plane *pl, const double *du, std::vector<double> &out,
+           bool flt = false, std::vector<double> *dA = nullptr)
   {
     out.resize(nl);
-    std::vector<double> a(6 * nl);
-    return frozen_divergence(H, pv.data(), om.data(), U.data(), dim, img.data(), img.size(), pl, du, Lsym.data(),
-                             a.data(), out.data());
+    std::vector<double> a(3 * nl);
+    const double mx = flt ? frozen_strain_surface(H, ff, U.data(), img.data(), img.size(), pl, du, out.data(), a.data())
+                          : frozen_strain_surface(H, fp, U.data(), img.data(), img.size(), pl, du, out.data(), a.data());
+    if (dA) *dA = a;
+    return mx;
   }
 };
 
@@ -542,23 +554,34 @@ void check_frozen_matches_full(int dim, int nside, int nghost)
     p[i] = 1e5 + 3e7 * f.lat.x[i][0] - 1e7 * f.lat.x[i][1] + 5e3 * std::sin(4e3 * f.lat.x[i][0]);
     for (int q = 0; q < dim; ++q) u[3 * i + q] = 1e-6 * std::sin(2e3 * f.lat.x[i][q] + q);
   }
-  std::vector<double> div(f.nl), diag(f.nl), acc(16 * f.nl), ga(6 * f.nl), gf(6 * f.nl, 0.0), D;
+  std::vector<double> div(f.nl), diag(f.nl), acc(16 * f.nl), ga(6 * f.nl), D, Df, dA, dAf;
   half_divergence_diag(f.H, f.xs.data(), f.om.data(), u.data(), dim, pl, 2, f.k, NULL, f.ss.data(), acc.data(),
                        div.data(), diag.data());
   half_force_terms(f.H, f.xs.data(), f.om.data(), p.data(), ga.data());
   const double du[2] = {pl[0].du, pl[1].du};
   f.D(u, pl, du, D);
-  // on the reference (U = 0) the surface vectors are the reference ones
-  std::vector<double> aref(3 * f.nl), zero(3 * f.nall, 0.0);
-  for (int i = 0; i < f.nl; ++i)
-    for (int q = 0; q < 3; ++q) aref[3 * i + q] = ga[6 * i + 3 + q];
-  frozen_force_terms(f.H, f.pv.data(), f.pw.data(), f.om.data(), p.data(), zero.data(), aref.data(), gf.data());
+  f.D(u, pl, du, Df, true);
+  // on the reference (U = 0) the surface vectors have not changed
+  std::vector<double> zero(3 * f.nall, 0.0), Dz, fi(3 * f.nl), fif(3 * f.nl);
+  f.D(zero, pl, du, Dz, false, &dA);
+  f.D(zero, pl, du, Dz, true, &dAf);
+  frozen_interior_force(f.H, f.fp, p.data(), fi.data());
+  frozen_interior_force(f.H, f.ff, p.data(), fif.data());
+  double dmax = 0.0, fmax = 0.0;
+  for (int i = 0; i < f.nl; ++i) {
+    dmax = std::max(dmax, std::fabs(div[i]));
+    for (int q = 0; q < dim; ++q) fmax = std::max(fmax, std::fabs(f.om[i] * ga[6 * i + q]));
+  }
   for (int i = 0; i < f.nl; ++i) {
     EXPECT_NEAR(D[i], div[i], 1e-12 * 1e-3) << i;
+    EXPECT_NEAR(Df[i], div[i], 1e-6 * dmax) << i;  // float store: its rounding only
     EXPECT_NEAR(f.diagsum[i] / f.ss[i], diag[i], 1e-13 * std::fabs(diag[i])) << i;
     for (int q = 0; q < dim; ++q) {
-      EXPECT_NEAR(gf[6 * i + q], ga[6 * i + q], 1e-11 * (std::fabs(ga[6 * i + q]) + 3e4)) << i;
-      EXPECT_EQ(gf[6 * i + 3 + q], aref[3 * i + q]) << i;
+      const double F = -f.om[i] * ga[6 * i + q];
+      EXPECT_NEAR(fi[3 * i + q], F, 1e-11 * (std::fabs(F) + 3e4 * f.om[i])) << i;
+      EXPECT_NEAR(fif[3 * i + q], F, 1e-6 * fmax) << i;
+      EXPECT_EQ(dA[3 * i + q], 0.0) << i;
+      EXPECT_EQ(dAf[3 * i + q], 0.0) << i;
     }
   }
 }
@@ -587,6 +610,9 @@ TEST(Frozen, LinearExactForAffineBlindToRigidMotion)
     EXPECT_NEAR(D[i], trA, 1e-12) << i;                 // affine: exact, also at the surface
     EXPECT_NEAR(D[i] - D0[i], dD[i], 1e-15) << i;       // linear: one interval = D(now) - D(last)
   }
+  // the fix's float store: exact for affine U to its rounding (|A| 2e-3, 6e-8 relative)
+  f.D(U, NULL, NULL, D, true);
+  for (int i = 0; i < f.nl; ++i) EXPECT_NEAR(D[i], trA, 1e-9) << i;
   // rigid motion: no strain, no relative displacement (no refresh)
   std::vector<double> R(3 * f.nall);
   for (int i = 0; i < f.nall; ++i)
@@ -633,8 +659,8 @@ TEST(Frozen, SurfaceVectorsFirstOrder)
   for (KernelType kt : {KERNEL_WENDLAND_C2, KERNEL_CUBIC_SPLINE}) {
     FrozenSetup f(3, 8, 0, NULL, 0);
     f.k.set(kt, 3, f.k.h);
-    half_geometry(f.H, f.xs.data(), f.k, eta2_factor() * f.k.h * f.k.h, 1.0, f.lat.vol.data(), f.S.data(), &f.pv,
-                  &f.pw);
+    half_geometry(f.H, f.xs.data(), f.k, eta2_factor() * f.k.h * f.k.h, 1.0, f.lat.vol.data(), f.S.data(), &f.pw);
+    f.pair_data();  // (the strain coefficients keep the first kernel's L: not used here)
     const int n = f.nall;
     std::vector<double> p(n, 1e5), ga0(6 * n), aref(3 * n), ga1(6 * n), gl(6 * n);
     half_force_terms(f.H, f.xs.data(), f.om.data(), p.data(), ga0.data());
@@ -659,13 +685,20 @@ TEST(Frozen, SurfaceVectorsFirstOrder)
           H1.g[m] = f.k.dWdr(std::sqrt(rr)) / std::sqrt(rr);
         }
       half_force_terms(H1, x1.data(), f.om.data(), p.data(), ga1.data());
-      frozen_force_terms(f.H, f.pv.data(), f.pw.data(), f.om.data(), p.data(), U.data(), aref.data(), gl.data());
+      std::vector<double> D, dA, dAf;
+      f.D(U, NULL, NULL, D, false, &dA);
+      f.D(U, NULL, NULL, D, true, &dAf);
       err[t] = frozen[t] = 0.0;
+      double ferr = 0.0, amax = 0.0;
       for (int i = 0; i < n; ++i)
         for (int q = 0; q < 3; ++q) {
+          gl[6 * i + 3 + q] = aref[3 * i + q] + dA[3 * i + q];
+          ferr = std::max(ferr, std::fabs(dAf[3 * i + q] - dA[3 * i + q]));
+          amax = std::max(amax, std::fabs(dA[3 * i + q]));
           err[t] = std::max(err[t], std::fabs(gl[6 * i + 3 + q] - ga1[6 * i + 3 + q]));
           frozen[t] = std::max(frozen[t], std::fabs(aref[3 * i + q] - ga1[6 * i + 3 + q]));
         }
+      EXPECT_LT(ferr, 1e-6 * amax);  // the fix's float store: its rounding only
     }
     std::printf("surface vectors, kernel %d: first-order error %.3g -> %.3g (ratio %.2f), frozen %.3g -> %.3g\n",
                 static_cast<int>(kt), err[0], err[1], err[0] / err[1], frozen[0], frozen[1]);
