@@ -79,8 +79,8 @@ if h:
                          "%.1f in the interior (> cutoff from the pack's bounding box)" % (cut, mall, minner))
 lines.append("")
 lines.append("Median over rounds of LIGGGHTS' `Loop time` (wall clock of the `run`, setup excluded).\n")
-lines.append("| ranks | variant | rounds | median loop [s] | particle-steps/s | cost / plain | in-run cost | median pair [s] | nsub | neighbour builds | geometry refreshes |")
-lines.append("|---|---|---|---|---|---|---|---|---|---|---|")
+lines.append("| ranks | variant | rounds | median loop [s] | particle-steps/s | cost / plain | paired cost / plain (range) | in-run cost | median pair [s] | nsub | neighbour builds | geometry refreshes |")
+lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
 for np_ in sorted({k[0] for k in groups}):
     base = None
     for mode in ("plain", "fix10w", "fix10", "fix10gw", "fix10g", "fix1"):
@@ -104,15 +104,25 @@ for np_ in sorted({k[0] for k in groups}):
                     if r["fix_s"] not in ("", "NA")]
             if vals:
                 inrun = "%.2f" % statistics.median(vals)
+        # paired: each run over the plain run of the same round (minutes apart at most,
+        # the order rotated from round to round), median and range over the rounds
+        paired = "-"
+        if mode != "plain":
+            plain = {r["round"]: float(r["loop_s"]) for r in groups.get((np_, "plain"), [])}
+            pv = sorted(float(r["loop_s"]) / plain[r["round"]] for r in g if r["round"] in plain)
+            if pv:
+                paired = "%.2f (%.2f-%.2f)" % (statistics.median(pv), pv[0], pv[-1])
         gt = g[0].get("gtol", "0")
         name = {"plain": "plain (no fix)", "fix10w": "fix every 10, weak fluid (same DEM work)",
                 "fix10": "fix every 10", "fix10gw": "fix every 10, geometry_tol %s, weak fluid" % gt,
                 "fix10g": "fix every 10, geometry_tol %s" % gt, "fix1": "fix every 1"}[mode]
         refr = "/".join(r.get("refreshes", "NA") for r in g) if "g" in mode else "-"
-        lines.append("| %d | %s | %d | %.3f | %.3g | %s | %s | %.3f | %s | %s | %s |" % (
-            np_, name, len(g), med, ps, ratio, inrun, pair, nsub if mode != "plain" else "-", nb, refr))
+        lines.append("| %d | %s | %d | %.3f | %.3g | %s | %s | %s | %.3f | %s | %s | %s |" % (
+            np_, name, len(g), med, ps, ratio, paired, inrun, pair, nsub if mode != "plain" else "-", nb, refr))
 lines.append("")
-lines.append("`cost / plain` divides medians of separate runs; `in-run cost` is, per run, the run's wall "
+lines.append("`cost / plain` divides medians of separate runs; `paired cost / plain` divides each run by the "
+             "plain run of its round (the variants of a round run one after the other, in an order rotated "
+             "from round to round), median and range over the rounds; `in-run cost` is, per run, the run's wall "
              "time over the same time minus the fix's (the fix reports both after each run), median over "
              "rounds: it does not depend on how fast the machine was during that run.\n")
 lines.append("Target (issue): cost(fix every 10) / cost(plain) <= 1.25. The weak-fluid row is the same "

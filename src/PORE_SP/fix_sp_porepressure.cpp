@@ -64,7 +64,8 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       Ks_(std::numeric_limits<double>::infinity()), kozeny_(0),
       p_ref_(0.0), p_cav_(-std::numeric_limits<double>::infinity()),
       p_init_{0.0, std::string()}, symmetric_gradient_(1), strain_divergence_(1), surface_auto_(1),
-      surface_scale_(1.0), nevery_(1), geometry_tol_(0.0), substep_safety_(0.9), max_substeps_(1.0e4),
+      surface_scale_(1.0), nevery_(1), geometry_tol_(0.0), simd_(PoreSP::simd_available()),
+      substep_safety_(0.9), max_substeps_(1.0e4),
       h_(0.0), eta2_(0.0), dim_(3), h_fixed_(false),
       store_(NULL), last_update_(-1), forces_valid_(false), list_lastcall_(-1),
       list_valid_(false), comm_stage_(STAGE_P), last_nsub_(0), last_dt_limit_(0.0),
@@ -185,6 +186,12 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
       geometry_tol_ = number(kw, arg[iarg + 1]);
       if (geometry_tol_ < 0.0)
         error->all(FLERR, "Fix sp/porepressure: geometry_tol must be >= 0 (0: new geometry at every update)");
+      iarg += 2;
+    } else if (strcmp(kw, "simd") == 0) {
+      need(1);
+      if (strcmp(arg[iarg + 1], "auto") == 0) simd_ = PoreSP::simd_available();
+      else if (strcmp(arg[iarg + 1], "off") == 0) simd_ = false;
+      else error->all(FLERR, "Fix sp/porepressure: simd must be auto or off");
       iarg += 2;
     } else if (strcmp(kw, "gradient") == 0) {
       need(1);
@@ -482,9 +489,9 @@ void FixSPPorePressure::post_run()
   char msg[256];
   snprintf(msg, sizeof(msg),
            "Fix sp/porepressure: %ld pressure updates, %.4g s in the fix of %.4g s run time (%.1f%%; "
-           "%.3g ms per update incl. the per-step forces)",
+           "%.3g ms per update incl. the per-step forces; pair sweeps %s)",
            nupd_run_, glob[0], glob[1], 100.0 * glob[0] / glob[1],
-           nupd_run_ > 0 ? 1e3 * glob[0] / nupd_run_ : 0.0);
+           nupd_run_ > 0 ? 1e3 * glob[0] / nupd_run_ : 0.0, simd_ ? "AVX2+FMA" : "baseline");
   log_line(msg);
   if (geometry_tol_ > 0.0 && nupd_run_ > 0) {
     snprintf(msg, sizeof(msg),
@@ -625,7 +632,7 @@ void FixSPPorePressure::volumetric_strain(double dtc)
     // geometry; the interval's strain is its change since the last update
     // geometry, and in the same pass the surface vectors' change for compute_forces
     dA_.resize(3 * static_cast<size_t>(nlocal));
-    const double mx = PoreSP::frozen_strain_surface(pairs_, fpairs_, u_.data(), fimg_.data(), fimg_.size(),
+    const double mx = SP_SWEEP(simd_, frozen_strain_surface, pairs_, fpairs_, u_.data(), fimg_.data(), fimg_.size(),
                                                     planes.data(), du_ref.data(), div_.data(), dA_.data());
     for (int i = 0; i < nlocal; ++i) {
       const double D = div_[i];
@@ -646,7 +653,7 @@ void FixSPPorePressure::volumetric_strain(double dtc)
       diagsum_.resize(nlocal);
     }
     divacc_.resize(strain_divergence_ ? 16 * static_cast<size_t>(nlocal) : 0);
-    PoreSP::half_divergence_diag(pairs_, xs_.data(), om_.data(), u_.data(), dim_, planes.data(),
+    SP_SWEEP(simd_, half_divergence_diag, pairs_, xs_.data(), om_.data(), u_.data(), dim_, planes.data(),
                                  static_cast<int>(planes.size()), kernel_, kozeny_ ? kap_.data() : NULL,
                                  ss_.data(), divacc_.data(), strain_divergence_ ? div_.data() : NULL,
                                  diag_.data(), keep ? Lsym_.data() : NULL, keep ? diagsum_.data() : NULL);
@@ -654,7 +661,7 @@ void FixSPPorePressure::volumetric_strain(double dtc)
       fimg_.clear();
       PoreSP::frozen_images(pairs_, xs_.data(), om_.data(), planes.data(), static_cast<int>(planes.size()),
                             kernel_, dim_, Lsym_.data(), fimg_);
-      PoreSP::frozen_pair_data(pairs_, xs_.data(), pw_.data(), om_.data(), Lsym_.data(), fpairs_);
+      SP_SWEEP(simd_, frozen_pair_data, pairs_, xs_.data(), pw_.data(), om_.data(), Lsym_.data(), fpairs_);
       wall_ref_.resize(walls_.size());
       for (size_t k = 0; k < walls_.size(); ++k) wall_ref_[k] = planes[k].pos;
     }
@@ -743,7 +750,7 @@ void FixSPPorePressure::refresh_geometry(bool force_rebuild)
   // into the stored Laplacian weights here; Kozeny-Carman multiplies per pair later.
   const double kc = k0_ / mu_;
   S_.resize(nlocal);
-  PoreSP::half_geometry(pairs_, xs_.data(), kernel_, eta2_, kozeny_ ? 1.0 : PoreSP::harmonic(kc, kc),
+  SP_SWEEP(simd_, half_geometry, pairs_, xs_.data(), kernel_, eta2_, kozeny_ ? 1.0 : PoreSP::harmonic(kc, kc),
                         vol_.data(), S_.data(), geometry_tol_ > 0.0 ? &pw_ : NULL);
   ss_.assign(nlocal, 0.0);
   double **s = store_;
@@ -960,7 +967,7 @@ void FixSPPorePressure::diffuse(double dt_total)
     forward(STAGE_P);
     // rows of held / non-group particles are computed too (their neighbours need the
     // pair terms anyway) and ignored
-    PoreSP::half_apply(pairs_, om_.data(), p_.data(), ss_.data(), lap_.data());
+    SP_SWEEP(simd_, half_apply, pairs_, om_.data(), p_.data(), ss_.data(), lap_.data());
     for (size_t t = 0; t < img_.size(); ++t) lap_[img_[t].i] += PoreSP::image_rate(img_[t], p_.data());
     for (int i = 0; i < nlocal; ++i)
       if (free_[i]) {
@@ -997,11 +1004,11 @@ void FixSPPorePressure::compute_forces()
     // reference's plus their first-order change (dA_, from volumetric_strain), their
     // scale c that of the reference (sp_operators.h: frozen_pair_data)
     fint_.resize(3 * static_cast<size_t>(nlocal));
-    PoreSP::frozen_interior_force(pairs_, fpairs_, p_.data(), fint_.data());
+    SP_SWEEP(simd_, frozen_interior_force, pairs_, fpairs_, p_.data(), fint_.data());
   } else {
     // interior gradient (difference form) and surface vector of all owned particles
     gradsurf_.resize(6 * static_cast<size_t>(nlocal));
-    PoreSP::half_force_terms(pairs_, xs_.data(), om_.data(), p_.data(), gradsurf_.data());
+    SP_SWEEP(simd_, half_force_terms, pairs_, xs_.data(), om_.data(), p_.data(), gradsurf_.data());
     if (symmetric_gradient_) last_surface_scale_ = surface_scale();
   }
   // one pass over the rows: the force columns, apply_forces' contiguous copy and the

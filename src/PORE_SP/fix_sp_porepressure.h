@@ -20,6 +20,7 @@ FixStyle(sp/porepressure,FixSPPorePressure)
 #include "sp_kernel.h"
 #include "sp_operators.h"
 #include "sp_pairlist.h"
+#include "sp_simd.h"
 
 namespace LAMMPS_NS {
 
@@ -87,6 +88,7 @@ class FixSPPorePressure : public Fix {
   double surface_scale_;         // fixed scale when !surface_auto_
   int nevery_;
   double geometry_tol_;          // frozen geometry: refresh when neighbours moved tol h apart (0: every update)
+  bool simd_;                    // run the AVX2 + FMA twins of the pair sweeps (sp_simd.h)
   double substep_safety_;
   double max_substeps_;
   struct Drained { std::string group; int bit; Pressure p; };

@@ -22,6 +22,28 @@ foreach(np 2 4)
                        ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
 endforeach()
 
+# The same diffusion with the baseline sweeps instead of their AVX2 + FMA twins
+# (simd off; sp_simd.h), and on the frozen geometry (the pack is fixed: after the
+# first update every update runs the frozen sweeps, whose pressures must be those of
+# the full ones): both to round-off, on 1 rank.
+foreach(v simd_off frozen)
+  if(v STREQUAL simd_off)
+    set(vars simd=off)
+  else()
+    set(vars gtol=0.05)
+  endif()
+  poresp_deck_test(NAME pp_diffusion_${v} DECK ${EX}/diffusion/diffusion.in VARS ${vars}
+                   FILES ${EX}/diffusion/pack_lattice.inc CHECK check_diffusion.py)
+  set_tests_properties(pp_diffusion_${v} PROPERTIES FIXTURES_SETUP diffusion_${v})
+  add_test(NAME pp_diffusion_${v}_same
+           COMMAND ${PORESP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py
+                   ${CASES}/pp_diffusion_np1 dump.400.txt 1e-10 f_pp[1] f_pp[2] f_pp[3]
+           WORKING_DIRECTORY ${CASES}/pp_diffusion_${v})
+  set_tests_properties(pp_diffusion_${v}_same PROPERTIES
+                       FIXTURES_REQUIRED "diffusion_np1;diffusion_${v}"
+                       ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
+endforeach()
+
 # The same diffusion in a 'dimension 2' deck (2D kernels, disc areas), 1 and 2 ranks.
 foreach(np 1 2)
   poresp_deck_test(NAME pp_diffusion2d_np${np} DECK ${EX}/diffusion/diffusion2d.in NP ${np}
@@ -151,6 +173,7 @@ pp_error(drained_var "n0 0.1 permeability 1e-15 drained all v_vx" "drained press
 pp_error(strain "n0 0.1 permeability 1e-15 strain foo" "strain must be divergence or solid_fraction")
 pp_error(gtol_neg "n0 0.1 permeability 1e-15 geometry_tol -0.1" "geometry_tol must be >= 0")
 pp_error(gtol_strain "n0 0.1 permeability 1e-15 geometry_tol 0.05 strain solid_fraction" "geometry_tol needs strain divergence")
+pp_error(simd_bad "n0 0.1 permeability 1e-15 simd on" "simd must be auto or off")
 pp_error(wall "n0 0.1 permeability 1e-15 wall m1" "wall 'm1' is not a fix sp/wall/servo")
 pp_error(drained_wall "n0 0.1 permeability 1e-15 drained_wall m1 0" "drained_wall 'm1' is not a fix sp/wall/servo")
 pp_error(drained_wall_value "n0 0.1 permeability 1e-15 drained_wall m1" "keyword 'drained_wall' needs 2 value")

@@ -12,6 +12,7 @@
 #include "sp_args.h"
 #include "sp_operators.h"
 #include "sp_poro.h"
+#include "sp_simd.h"
 
 using namespace PoreSP;
 
@@ -706,4 +707,94 @@ TEST(Frozen, SurfaceVectorsFirstOrder)
     EXPECT_GT(err[0] / err[1], 3.0);  // second order: 4 for a smooth kernel
     EXPECT_LT(err[0] / err[1], 5.0);
   }
+}
+
+// The AVX2 + FMA twins of the sweeps (sp_simd.h), which the fix runs where the CPU has
+// them, compute what the baseline sweeps compute: FMA rounds once where the baseline
+// rounds twice, so they agree to round-off (and the float store to its rounding), on a
+// jittered lattice with ghosts and two walls.
+namespace {
+double max_rel(const std::vector<double> &a, const std::vector<double> &b)
+{
+  double d = 0.0, n = 0.0;
+  for (size_t q = 0; q < a.size(); ++q) {
+    d = std::max(d, std::fabs(a[q] - b[q]));
+    n = std::max(n, std::fabs(b[q]));
+  }
+  return n > 0.0 ? d / n : d;
+}
+}  // namespace
+
+TEST(Simd, TwinsMatchBaseline)
+{
+  if (!simd_available()) GTEST_SKIP() << "this CPU has no AVX2 + FMA: the fix runs the baseline sweeps";
+  const Plane pl[2] = {{0, -0.4e-3, 2e-7}, {1, 7.4e-3, -3e-7}};
+  FrozenSetup f(3, 8, 100, pl, 2);
+  const int nl = f.nl, na = f.nall;
+  std::vector<double> u(3 * na), p(na);
+  for (int i = 0; i < na; ++i) {
+    p[i] = 1e5 + 3e7 * f.lat.x[i][0] + 5e3 * std::sin(4e3 * f.lat.x[i][1]);
+    for (int q = 0; q < 3; ++q) u[3 * i + q] = 1e-6 * std::sin(2e3 * f.lat.x[i][q] + q);
+  }
+  const double eta2 = eta2_factor() * f.k.h * f.k.h;
+  // geometry: the same compacted list, S, g and c
+  HalfPairList H2 = f.H;
+  std::vector<double> S1(nl), S2(nl), pw1, pw2;
+  half_geometry(f.H, f.xs.data(), f.k, eta2, 1.0, f.lat.vol.data(), S1.data(), &pw1);
+  half_geometry_avx2(H2, f.xs.data(), f.k, eta2, 1.0, f.lat.vol.data(), S2.data(), &pw2);
+  ASSERT_EQ(H2.j, f.H.j);
+  EXPECT_LT(max_rel(S2, S1), 1e-14);
+  EXPECT_LT(max_rel(H2.g, f.H.g), 1e-14);
+  EXPECT_LT(max_rel(H2.c, f.H.c), 1e-14);
+  EXPECT_LT(max_rel(pw2, pw1), 1e-13);
+  // divergence + diagonal (+ the reference outputs)
+  std::vector<double> acc(16 * nl), d1(nl), d2(nl), g1(nl), g2(nl), L1(6 * nl), L2(6 * nl), s1(nl), s2(nl);
+  half_divergence_diag(f.H, f.xs.data(), f.om.data(), u.data(), 3, pl, 2, f.k, NULL, f.ss.data(), acc.data(),
+                       d1.data(), g1.data(), L1.data(), s1.data());
+  half_divergence_diag_avx2(f.H, f.xs.data(), f.om.data(), u.data(), 3, pl, 2, f.k, nullptr, f.ss.data(),
+                            acc.data(), d2.data(), g2.data(), L2.data(), s2.data());
+  EXPECT_LT(max_rel(d2, d1), 1e-12);
+  EXPECT_LT(max_rel(g2, g1), 1e-13);
+  EXPECT_LT(max_rel(L2, L1), 1e-12);
+  EXPECT_LT(max_rel(s2, s1), 1e-13);
+  // diffusion apply, force terms
+  std::vector<double> a1(nl), a2(nl), f1(6 * nl), f2(6 * nl);
+  half_apply(f.H, f.om.data(), p.data(), f.ss.data(), a1.data());
+  half_apply_avx2(f.H, f.om.data(), p.data(), f.ss.data(), a2.data());
+  EXPECT_LT(max_rel(a2, a1), 1e-12);
+  half_force_terms(f.H, f.xs.data(), f.om.data(), p.data(), f1.data());
+  half_force_terms_avx2(f.H, f.xs.data(), f.om.data(), p.data(), f2.data());
+  EXPECT_LT(max_rel(f2, f1), 1e-12);
+  // the frozen store and sweeps
+  FrozenPairs<float> z1, z2;
+  frozen_pair_data(f.H, f.xs.data(), f.pw.data(), f.om.data(), f.Lsym.data(), z1);
+  frozen_pair_data_avx2(f.H, f.xs.data(), f.pw.data(), f.om.data(), f.Lsym.data(), z2);
+  ASSERT_EQ(z1.strain.size(), z2.strain.size());
+  double zs = 0.0, zf = 0.0, ns = 0.0, nf = 0.0;
+  for (size_t q = 0; q < z1.strain.size(); ++q) {
+    zs = std::max(zs, std::fabs(static_cast<double>(z2.strain[q]) - z1.strain[q]));
+    ns = std::max(ns, std::fabs(static_cast<double>(z1.strain[q])));
+  }
+  for (size_t q = 0; q < z1.force.size(); q += 5)
+    for (int c = 0; c < 3; ++c) {
+      zf = std::max(zf, std::fabs(static_cast<double>(z2.force[q + c]) - z1.force[q + c]));
+      nf = std::max(nf, std::fabs(static_cast<double>(z1.force[q + c])));
+    }
+  EXPECT_LT(zs, 1e-6 * ns);
+  EXPECT_LT(zf, 1e-6 * nf);
+  const double du[2] = {pl[0].du, pl[1].du};
+  std::vector<double> D1(nl), D2(nl), A1(3 * nl), A2(3 * nl), F1(3 * nl), F2(3 * nl);
+  const double m1 = frozen_strain_surface(f.H, z1, u.data(), f.img.data(), f.img.size(), pl, du, D1.data(), A1.data());
+  const double m2 =
+      frozen_strain_surface_avx2(f.H, z1, u.data(), f.img.data(), f.img.size(), pl, du, D2.data(), A2.data());
+  EXPECT_NEAR(m2, m1, 1e-14 * m1);
+  EXPECT_LT(max_rel(D2, D1), 1e-12);
+  EXPECT_LT(max_rel(A2, A1), 1e-12);
+  frozen_interior_force(f.H, z1, p.data(), F1.data());
+  frozen_interior_force_avx2(f.H, z1, p.data(), F2.data());
+  EXPECT_LT(max_rel(F2, F1), 1e-12);
+  std::printf("twins against baseline (max relative): S %.2g, div %.2g, diag %.2g, apply %.2g, force %.2g, "
+              "frozen strain %.2g, surface %.2g, interior force %.2g\n",
+              max_rel(S2, S1), max_rel(d2, d1), max_rel(g2, g1), max_rel(a2, a1), max_rel(f2, f1), max_rel(D2, D1),
+              max_rel(A2, A1), max_rel(F2, F1));
 }
