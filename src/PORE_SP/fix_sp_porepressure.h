@@ -149,7 +149,7 @@ class FixSPPorePressure : public Fix {
   bool need_refresh_;            // neighbours moved more than tol h apart at the last update
   bool frozen_now_;              // the update in progress runs on the frozen geometry
   std::vector<double> Lsym_;     // correction L_i at the refresh (6 per owned atom)
-  std::vector<double> pw_;       // g'/(r g^2) per pair at the refresh (first-order surface vectors)
+  std::vector<double> pw_;       // g'(r)/r per pair at the refresh (first-order surface vectors)
   PoreSP::FrozenPairs<float> fpairs_;  // per-pair coefficients of the reference (sp_operators.h)
   std::vector<double> aref_;     // surface vectors a_i at the reference (3 per owned atom)
   std::vector<double> dA_;       // their change since (3 per owned atom, from the strain sweep)

@@ -350,8 +350,8 @@ inline void zero_rows(double *acc, int width, int &zeroed, int upto)
 // Geometry + solid fraction in one sweep over the candidates: keeps the pairs inside
 // the support (compacted into L.j/g/c; skin-shell pairs add exactly zero to every sum),
 // stores g = W'/r and c = cscale * lap_ij, and S_i = V_i W(0) + sum_j V_j W_ij.
-// With pw (frozen geometry, see below) also g'(r) / (r g^2) per pair, so that a change
-// dr of x_i - x_j changes v = g r by g dr + pw (v . dr) v (frozen_pair_data).
+// With pw (frozen geometry, see below) also g'(r) / r per pair, so that a change dr of
+// x = x_i - x_j changes v = g x by g dr + (g'/r) (x . dr) x (frozen_pair_data).
 inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern, double eta2,
                           double cscale, const double *vol, double *S, std::vector<double> *pw = nullptr)
 {
@@ -379,7 +379,7 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
       jj[n] = k;
       gg[n] = g;
       cc[n] = cscale * laplacian_weight(g, r2, eta2);
-      if (ww) ww[n] = (r > 0.0 && g != 0.0) ? kern.dgdr(r) / (r * g * g) : 0.0;
+      if (ww) ww[n] = (r > 0.0) ? kern.dgdr(r) / r : 0.0;
       ++n;
       si += vol[k] * w;
       return true;
@@ -719,12 +719,16 @@ inline void frozen_images(const HalfPairList &L, const double *xs, const double 
 //  strain[6m ..]: Omega_k L_i v (row i) and Omega_i L_k v (row k; 0 for a ghost k, whose
 //    row is on its own rank). D_i(U) = tr(L_i B_i) = sum_k Omega_k (U_k - U_i) . L_i v
 //    (L symmetric); row k sees -v and U_i - U_k, the same product, with Omega_i L_k.
-//  force[5m ..]: q = -Omega_i Omega_k v, G2 = -2 Omega_i Omega_k g,
-//    P2 = -2 pw / (Omega_i Omega_k). The interior force -Omega_i G_i is then
-//    sum_k (p_k - p_i) q, the same term in row k (both signs flip); the change of the
-//    surface vector a_i = -2 Omega_i sum_k Omega_k v is, to first order in r = U_i - U_k,
-//    sum_k G2 r + P2 (q . r) q (= -2 Omega_i Omega_k (g r + pw (v . r) v)), the opposite
-//    term in row k.
+//  force[5m ..]: x = x_i - x_k, G2 = -2 Omega_i Omega_k g, P2 = -2 Omega_i Omega_k g'/r.
+//    The interior force -Omega_i G_i is then sum_k (p_k - p_i) (G2 / 2) x, the same term
+//    in row k (both signs flip); the change of the surface vector
+//    a_i = -2 Omega_i sum_k Omega_k v is, to first order in dr = U_i - U_k,
+//    sum_k G2 dr + P2 (x . dr) x (v = g x changes by g dr + (g'/r)(x . dr) x), the
+//    opposite term in row k. Every factor stays bounded: written with v instead of x,
+//    the second term's factor is g'/(r g^2), which diverges as (1 - r/2h)^-4 at the
+//    support edge where g vanishes, and in single precision it overflowed on the bench
+//    pack (a pair 2h apart to within a few 1e-6: a non-finite force, stopped by the
+//    fix's check; unit test Frozen.PairAtTheSupportEdge).
 //    Why the surface vector is not simply frozen: it multiplies the full excess pressure
 //    p_i - p_ref, so the small change of the kernel sums while neighbours move is a
 //    sizeable force; held constant and then reset at each refresh, it kicked the pack in
@@ -778,9 +782,9 @@ inline void frozen_pair_data(const HalfPairList &L, const double *xs, const doub
       }
       const double w = om[i] * om[k];
       R *fm = &out.force[5 * static_cast<size_t>(m)];
-      for (int d = 0; d < 3; ++d) fm[d] = static_cast<R>(-w * v[d]);
+      for (int d = 0; d < 3; ++d) fm[d] = static_cast<R>(xs[3 * i + d] - xs[3 * k + d]);
       fm[3] = static_cast<R>(-2.0 * w * g);
-      fm[4] = static_cast<R>(-2.0 * pw[m] / w);
+      fm[4] = static_cast<R>(-2.0 * w * pw[m]);
     }
   }
 }
@@ -811,10 +815,10 @@ inline double frozen_strain_surface(const HalfPairList &L, const FrozenPairs<R> 
       const int k = jj[m];
       const R *sm = sa + 6 * static_cast<size_t>(m), *fm = fa + 5 * static_cast<size_t>(m);
       const double d0 = U[3 * k] - u0, d1 = U[3 * k + 1] - u1, d2 = U[3 * k + 2] - u2;
-      const double q0 = fm[0], q1 = fm[1], q2 = fm[2];
-      // d = -r: e = -(G2 r + P2 (q . r) q)
-      const double c = fm[4] * (q0 * d0 + q1 * d1 + q2 * d2), G2 = fm[3];
-      const double e0 = G2 * d0 + c * q0, e1 = G2 * d1 + c * q1, e2 = G2 * d2 + c * q2;
+      const double x0 = fm[0], x1 = fm[1], x2 = fm[2];
+      // d = -dr: e = -(G2 dr + P2 (x . dr) x)
+      const double c = fm[4] * (x0 * d0 + x1 * d1 + x2 * d2), G2 = fm[3];
+      const double e0 = G2 * d0 + c * x0, e1 = G2 * d1 + c * x1, e2 = G2 * d2 + c * x2;
       s += d0 * sm[0] + d1 * sm[1] + d2 * sm[2];
       a0 -= e0; a1 -= e1; a2 -= e2;
       if (m < mm) {
@@ -861,8 +865,8 @@ inline void frozen_interior_force(const HalfPairList &L, const FrozenPairs<R> &F
     for (int m = L.first[i]; m < e; ++m) {
       const int k = jj[m];
       const R *fm = fa + 5 * static_cast<size_t>(m);
-      const double dp = p[k] - pi;
-      const double t0 = fm[0] * dp, t1 = fm[1] * dp, t2 = fm[2] * dp;
+      const double gdp = fm[3] * (p[k] - pi);  // 2 (p_k - p_i) (-Omega_i Omega_k g): halved below
+      const double t0 = fm[0] * gdp, t1 = fm[1] * gdp, t2 = fm[2] * gdp;
       g0 += t0; g1 += t1; g2 += t2;
       if (m < mm) {
         double *gk = Fi + 3 * static_cast<size_t>(k);
@@ -873,6 +877,7 @@ inline void frozen_interior_force(const HalfPairList &L, const FrozenPairs<R> &F
     gi[0] += g0; gi[1] += g1; gi[2] += g2;
   }
   zero_rows(Fi, 3, zeroed, nl - 1);
+  for (int q = 0; q < 3 * nl; ++q) Fi[q] *= 0.5;
 }
 
 }  // namespace PoreSP

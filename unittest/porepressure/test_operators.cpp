@@ -709,6 +709,56 @@ TEST(Frozen, SurfaceVectorsFirstOrder)
   }
 }
 
+namespace {
+double max_abs(const std::vector<double> &a)
+{
+  double m = 0.0;
+  for (double v : a) m = std::max(m, std::fabs(v));
+  return m;
+}
+}  // namespace
+
+// A pair 2h apart to within 1e-9 h (g -> 0 at the support edge): every stored
+// coefficient is finite in single precision and the frozen sweeps give what they give in
+// double. (Stored with the factor g'/(r g^2), which diverges there as (1 - r/2h)^-4, the
+// bench pack's force once came out non-finite.)
+TEST(Frozen, PairAtTheSupportEdge)
+{
+  const Kernel k(KERNEL_WENDLAND_C2, 3, 1.0e-3);
+  const double r = k.support() * (1.0 - 1e-9);
+  // three spheres: a near-edge pair (0, 1) and a third one close to both
+  std::vector<double> xs = {0.0, 0.0, 0.0, r, 0.0, 0.0, 0.5 * r, 0.3e-3, 0.2e-3};
+  std::vector<int> act(3, 1);
+  std::vector<double> vol(3, 4.0 / 3.0 * M_PI * 1.25e-10), S(3), om(3), ss(3, 1e-9), pw;
+  HalfPairList H;
+  H.build(3, 3, xs.data(), act.data(), k.support() + 1e-4);
+  half_geometry(H, xs.data(), k, eta2_factor() * k.h * k.h, 1.0, vol.data(), S.data(), &pw);
+  ASSERT_EQ(H.size(), 3u);  // all three pairs inside the support
+  for (int i = 0; i < 3; ++i) om[i] = vol[i] / S[i];
+  std::vector<double> u0(9, 0.0), acc(48), div(3), diag(3), Lsym(18), dsum(3);
+  half_divergence_diag(H, xs.data(), om.data(), u0.data(), 3, NULL, 0, k, NULL, ss.data(), acc.data(), div.data(),
+                       diag.data(), Lsym.data(), dsum.data());
+  FrozenPairs<float> ff;
+  FrozenPairs<double> fd;
+  frozen_pair_data(H, xs.data(), pw.data(), om.data(), Lsym.data(), ff);
+  frozen_pair_data(H, xs.data(), pw.data(), om.data(), Lsym.data(), fd);
+  for (float v : ff.strain) EXPECT_TRUE(std::isfinite(v));
+  for (float v : ff.force) EXPECT_TRUE(std::isfinite(v));
+  const std::vector<double> U = {1e-7, -2e-7, 3e-8, -1e-7, 2e-7, 0.0, 5e-8, 1e-7, -3e-7};
+  const std::vector<double> p = {1e5, 2e5, 1.5e5};
+  std::vector<double> Df(3), Dd(3), Af(9), Ad(9), Ff(9), Fd(9);
+  frozen_strain_surface(H, ff, U.data(), NULL, 0, NULL, NULL, Df.data(), Af.data());
+  frozen_strain_surface(H, fd, U.data(), NULL, 0, NULL, NULL, Dd.data(), Ad.data());
+  frozen_interior_force(H, ff, p.data(), Ff.data());
+  frozen_interior_force(H, fd, p.data(), Fd.data());
+  for (int q = 0; q < 9; ++q) {
+    EXPECT_TRUE(std::isfinite(Af[q]) && std::isfinite(Ff[q])) << q;
+    EXPECT_NEAR(Af[q], Ad[q], 1e-6 * max_abs(Ad)) << q;
+    EXPECT_NEAR(Ff[q], Fd[q], 1e-6 * max_abs(Fd)) << q;
+  }
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(Df[i], Dd[i], 1e-6 * max_abs(Dd)) << i;
+}
+
 // The AVX2 + FMA twins of the sweeps (sp_simd.h), which the fix runs where the CPU has
 // them, compute what the baseline sweeps compute: FMA rounds once where the baseline
 // rounds twice, so they agree to round-off (and the float store to its rounding), on a
