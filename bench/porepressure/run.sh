@@ -11,7 +11,9 @@
 #      work as the plain deck and the difference is the fix's own computation (with
 #      KF the fluid stiffens the settling pack and LIGGGHTS' pair time itself rises:
 #      see the pair column of the table); GTOL (default 0.05) for the variants *g:
-#      every 10 with geometry_tol GTOL (frozen geometry between refreshes).
+#      every 10 with geometry_tol GTOL (frozen geometry between refreshes); VARIANTS
+#      (e.g. "0 10gw") to run only those, for many short paired rounds; RESULTS (default
+#      bench/porepressure/RESULTS.md) for where the table goes.
 # Writes $OUT/raw.csv and bench/porepressure/RESULTS.md (figures part regenerated;
 # the hand-written notes after the marker line are kept).
 set -euo pipefail
@@ -84,12 +86,18 @@ for np in $NPS; do
     case $(( (r - 1) % 3 )) in
       0) order="0 1 10 10w 10g 10gw" ;; 1) order="10gw 1 10w 10 0 10g" ;; 2) order="10g 10w 10gw 10 0 1" ;;
     esac
+    # VARIANTS (e.g. "0 10gw"): only those, forward in odd rounds and backward in even ones
+    if [ -n "${VARIANTS:-}" ]; then
+      order=$VARIANTS
+      [ $(( r % 2 )) -eq 0 ] && order=$(echo "$VARIANTS" | tr ' ' '\n' | tac | tr '\n' ' ')
+    fi
     for ev in $order; do run_one "$np" "$r" "$ev"; done
   done
 done
 
 # --- table -----------------------------------------------------------------------
-python3 "$HERE/report.py" "$RAW" "$HERE/RESULTS.md" \
-  "N=$N ROUNDS=$ROUNDS NPS=\"$NPS\" bench/porepressure/run.sh" \
+RESULTS=${RESULTS:-$HERE/RESULTS.md}
+python3 "$HERE/report.py" "$RAW" "$RESULTS" \
+  "${VARIANTS:+VARIANTS=\"$VARIANTS\" }N=$N ROUNDS=$ROUNDS NPS=\"$NPS\" bench/porepressure/run.sh" \
   "n0 $N0 permeability $PERM Kf $KF (weak: $KF_WEAK) h_over_d $HOD [geometry_tol $GTOL]" "$OUT/runs"
-echo "wrote $HERE/RESULTS.md"
+echo "wrote $RESULTS"
