@@ -682,7 +682,7 @@ inline void half_force_terms(const HalfPairList &L, const double *xs, const doub
 // L_i into per-pair vectors once per refresh (FrozenPairs) and the two frozen sweeps
 // are dot products. The refresh pays one extra pass over the pairs; every frozen update
 // saves the per-pair products with Omega_j, Omega_i and L (measured on the bench pack:
-// strain + surface change 1.9 ms and gradient 0.7 ms, against 1.9 ms and 2.1 ms for the
+// strain + surface change 2.0 ms and gradient 0.7 ms, against 1.9 ms and 2.1 ms for the
 // divergence and force sweeps that multiplied them in at every update).
 //
 // A wall image pair of the strain measure on the reference geometry: in row i, the
