@@ -5,58 +5,72 @@ poresp_unit_test(sp_operators test_operators.cpp)
 set(CASES ${CMAKE_BINARY_DIR}/unittest/cases)
 set(EX ${PROJECT_SOURCE_DIR}/examples)
 
-# PHYSICS 6.3, 1D diffusion through a fixed pack, on 1, 2 and 4 ranks; the fields
-# of 2 and 4 ranks must equal the serial field to 1e-10 relative.
-foreach(np 1 2 4)
-  poresp_deck_test(NAME pp_diffusion_np${np} DECK ${EX}/diffusion/diffusion.in NP ${np}
-                   FILES ${EX}/diffusion/pack_lattice.inc CHECK check_diffusion.py)
-  set_tests_properties(pp_diffusion_np${np} PROPERTIES FIXTURES_SETUP diffusion_np${np})
-endforeach()
-foreach(np 2 4)
-  add_test(NAME pp_diffusion_mpi_np${np}
+# pp_compare(NAME CASE REF TOL col ...): the named dump columns of deck test CASE equal
+# those of deck test REF to TOL relative (compare_fields.py: the largest difference over
+# the largest value of the column); each deck test is the fixture of its own name.
+function(pp_compare name case ref tol)
+  add_test(NAME ${name}
            COMMAND ${PORESP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py
-                   ${CASES}/pp_diffusion_np1 dump.400.txt 1e-10 f_pp[1] f_pp[2] f_pp[3]
-           WORKING_DIRECTORY ${CASES}/pp_diffusion_np${np})
-  set_tests_properties(pp_diffusion_mpi_np${np} PROPERTIES
-                       FIXTURES_REQUIRED "diffusion_np1;diffusion_np${np}"
+                   ${CASES}/${ref} dump.400.txt ${tol} ${ARGN}
+           WORKING_DIRECTORY ${CASES}/${case})
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED "${ref};${case}"
                        ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
-endforeach()
+endfunction()
+set(PP_FIELDS f_pp[1] f_pp[2] f_pp[3])   # p, n, Omega
+set(PP_FORCE f_pp[5],f_pp[6],f_pp[7])    # the fluid force, one scale for its components
 
-# The same diffusion with the baseline sweeps instead of their AVX2 + FMA twins
-# (simd off; sp_simd.h), and on the frozen geometry (the pack is fixed: after the
-# first update every update runs the frozen sweeps, whose pressures must be those of
-# the full ones): both to round-off, on 1 rank.
-foreach(v simd_off frozen)
-  if(v STREQUAL simd_off)
+# PHYSICS 6.3, 1D diffusion through a fixed pack, on 1, 2 and 4 ranks; the fields and
+# the fluid forces of 2 and 4 ranks must equal the serial ones to 1e-10 relative.
+# Variants on the same deck:
+#  - simd_off: the baseline sweeps instead of their AVX2 + FMA twins (sp_simd.h), to
+#    round-off;
+#  - frozen (geometry_tol 0.05), 1 and 2 ranks: the pack is fixed, so after the first
+#    update every update runs the frozen sweeps. The pressures must be those of the
+#    full sweeps to round-off; the forces come from the float coefficients, to 1e-6.
+foreach(v np1 np2 np4 simd_off frozen frozen_np2)
+  set(vars "")
+  set(np 1)
+  if(v MATCHES "^np([0-9])$")
+    set(np ${CMAKE_MATCH_1})
+  elseif(v STREQUAL simd_off)
     set(vars simd=off)
   else()
     set(vars gtol=0.05)
+    if(v STREQUAL frozen_np2)
+      set(np 2)
+    endif()
   endif()
-  poresp_deck_test(NAME pp_diffusion_${v} DECK ${EX}/diffusion/diffusion.in VARS ${vars}
+  poresp_deck_test(NAME pp_diffusion_${v} DECK ${EX}/diffusion/diffusion.in NP ${np} VARS ${vars}
                    FILES ${EX}/diffusion/pack_lattice.inc CHECK check_diffusion.py)
-  set_tests_properties(pp_diffusion_${v} PROPERTIES FIXTURES_SETUP diffusion_${v})
-  add_test(NAME pp_diffusion_${v}_same
-           COMMAND ${PORESP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py
-                   ${CASES}/pp_diffusion_np1 dump.400.txt 1e-10 f_pp[1] f_pp[2] f_pp[3]
-           WORKING_DIRECTORY ${CASES}/pp_diffusion_${v})
-  set_tests_properties(pp_diffusion_${v}_same PROPERTIES
-                       FIXTURES_REQUIRED "diffusion_np1;diffusion_${v}"
-                       ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
+  set_tests_properties(pp_diffusion_${v} PROPERTIES FIXTURES_SETUP pp_diffusion_${v})
 endforeach()
+foreach(np 2 4)
+  pp_compare(pp_diffusion_mpi_np${np} pp_diffusion_np${np} pp_diffusion_np1 1e-10 ${PP_FIELDS} ${PP_FORCE})
+endforeach()
+pp_compare(pp_diffusion_simd_off_same pp_diffusion_simd_off pp_diffusion_np1 1e-10 ${PP_FIELDS} ${PP_FORCE})
+pp_compare(pp_diffusion_frozen_same pp_diffusion_frozen pp_diffusion_np1 1e-10 ${PP_FIELDS})
+pp_compare(pp_diffusion_frozen_force pp_diffusion_frozen pp_diffusion_np1 1e-6 ${PP_FORCE})
+pp_compare(pp_diffusion_frozen_mpi_np2 pp_diffusion_frozen_np2 pp_diffusion_frozen 1e-10 ${PP_FIELDS})
+pp_compare(pp_diffusion_frozen_mpi_np2_force pp_diffusion_frozen_np2 pp_diffusion_frozen 1e-6 ${PP_FORCE})
 
-# The same diffusion in a 'dimension 2' deck (2D kernels, disc areas), 1 and 2 ranks.
-foreach(np 1 2)
-  poresp_deck_test(NAME pp_diffusion2d_np${np} DECK ${EX}/diffusion/diffusion2d.in NP ${np}
+# The same diffusion in a 'dimension 2' deck (2D kernels, disc areas), 1 and 2 ranks,
+# and frozen (the 2D frozen sweeps) on 1 rank.
+foreach(v np1 np2 frozen)
+  set(vars "")
+  set(np 1)
+  if(v STREQUAL np2)
+    set(np 2)
+  elseif(v STREQUAL frozen)
+    set(vars gtol=0.05)
+  endif()
+  poresp_deck_test(NAME pp_diffusion2d_${v} DECK ${EX}/diffusion/diffusion2d.in NP ${np} VARS ${vars}
                    CHECK check_diffusion.py)
-  set_tests_properties(pp_diffusion2d_np${np} PROPERTIES FIXTURES_SETUP diffusion2d_np${np})
+  set_tests_properties(pp_diffusion2d_${v} PROPERTIES FIXTURES_SETUP pp_diffusion2d_${v})
 endforeach()
-add_test(NAME pp_diffusion2d_mpi_np2
-         COMMAND ${PORESP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py
-                 ${CASES}/pp_diffusion2d_np1 dump.400.txt 1e-10 f_pp[1] f_pp[2] f_pp[3]
-         WORKING_DIRECTORY ${CASES}/pp_diffusion2d_np2)
-set_tests_properties(pp_diffusion2d_mpi_np2 PROPERTIES
-                     FIXTURES_REQUIRED "diffusion2d_np1;diffusion2d_np2"
-                     ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
+pp_compare(pp_diffusion2d_mpi_np2 pp_diffusion2d_np2 pp_diffusion2d_np1 1e-10 ${PP_FIELDS} ${PP_FORCE})
+pp_compare(pp_diffusion2d_frozen_same pp_diffusion2d_frozen pp_diffusion2d_np1 1e-10 ${PP_FIELDS})
+pp_compare(pp_diffusion2d_frozen_force pp_diffusion2d_frozen pp_diffusion2d_np1 1e-6 ${PP_FORCE})
+
 
 # Confined pack (six sp/wall/servo walls): prepared once, then drained reference runs
 # and coupled runs that read its restart file.
