@@ -520,8 +520,7 @@ void FixSPPorePressure::update_pressure()
   diffuse(dtc);
   // 5. force
   forward(STAGE_P);
-  compute_forces();
-  check_finite(nonfinite_);
+  check_finite(compute_forces());
   p_in_sync_ = false;
   last_update_ = update->ntimestep;
   if (geometry_tol_ > 0.0 && !frozen_now_) {
@@ -629,11 +628,11 @@ void FixSPPorePressure::volumetric_strain(double dtc)
   diag_.resize(nlocal);
   if (frozen_now_) {
     // the divergence of the displacement since the reference, on the reference
-    // geometry; the interval's strain is its change since the last update
-    // geometry, and in the same pass the surface vectors' change for compute_forces
+    // geometry (the interval's strain is its change since the last update), and in the
+    // same pass the surface vectors' change for compute_forces
     dA_.resize(3 * static_cast<size_t>(nlocal));
-    const double mx = SP_SWEEP(simd_, frozen_strain_surface, pairs_, fpairs_, u_.data(), fimg_.data(), fimg_.size(),
-                                                    planes.data(), du_ref.data(), div_.data(), dA_.data());
+    const double mx = SP_SWEEP(simd_, frozen_strain_surface, pairs_, fpairs_, u_.data(), fimg_.data(),
+                               fimg_.size(), planes.data(), du_ref.data(), div_.data(), dA_.data());
     for (int i = 0; i < nlocal; ++i) {
       const double D = div_[i];
       div_[i] = D - Dprev_[i];
@@ -654,9 +653,9 @@ void FixSPPorePressure::volumetric_strain(double dtc)
     }
     divacc_.resize(strain_divergence_ ? 16 * static_cast<size_t>(nlocal) : 0);
     SP_SWEEP(simd_, half_divergence_diag, pairs_, xs_.data(), om_.data(), u_.data(), dim_, planes.data(),
-                                 static_cast<int>(planes.size()), kernel_, kozeny_ ? kap_.data() : NULL,
-                                 ss_.data(), divacc_.data(), strain_divergence_ ? div_.data() : NULL,
-                                 diag_.data(), keep ? Lsym_.data() : NULL, keep ? diagsum_.data() : NULL);
+             static_cast<int>(planes.size()), kernel_, kozeny_ ? kap_.data() : NULL, ss_.data(), divacc_.data(),
+             strain_divergence_ ? div_.data() : NULL, diag_.data(), keep ? Lsym_.data() : NULL,
+             keep ? diagsum_.data() : NULL);
     if (keep) {
       fimg_.clear();
       PoreSP::frozen_images(pairs_, xs_.data(), om_.data(), planes.data(), static_cast<int>(planes.size()),
@@ -751,7 +750,7 @@ void FixSPPorePressure::refresh_geometry(bool force_rebuild)
   const double kc = k0_ / mu_;
   S_.resize(nlocal);
   SP_SWEEP(simd_, half_geometry, pairs_, xs_.data(), kernel_, eta2_, kozeny_ ? 1.0 : PoreSP::harmonic(kc, kc),
-                        vol_.data(), S_.data(), geometry_tol_ > 0.0 ? &pw_ : NULL);
+           vol_.data(), S_.data(), geometry_tol_ > 0.0 ? &pw_ : NULL);
   ss_.assign(nlocal, 0.0);
   double **s = store_;
   for (int i = 0; i < nlocal; ++i) {
@@ -994,7 +993,7 @@ void FixSPPorePressure::diffuse(double dt_total)
 // m the number of non-periodic axes (periodic axes have no surface),
 // S_bulk the mean solid fraction of particles with no surface vector (interior).
 // sum_i a_i = 0 exactly, so c keeps the net force of a uniform pressure zero.
-void FixSPPorePressure::compute_forces()
+int FixSPPorePressure::compute_forces()
 {
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
@@ -1041,7 +1040,7 @@ void FixSPPorePressure::compute_forces()
   ff_lastcall_ = neighbor->lastcall;
   ff_n_ = nlocal;
   ff_valid_ = true;
-  nonfinite_ = bad;
+  return bad;
 }
 
 // The scale c of the surface traction (surface_scale auto: the closed-body identity
@@ -1116,7 +1115,7 @@ void FixSPPorePressure::apply_forces()
 }
 
 // Never a silent NaN: stop with the likely cause.
-// bad >= 0: the count of this rank is known already (compute_forces on the frozen geometry)
+// bad >= 0: this rank's count is known already (compute_forces returns it)
 void FixSPPorePressure::check_finite(int bad)
 {
   if (bad < 0) {

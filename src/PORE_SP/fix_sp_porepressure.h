@@ -142,8 +142,8 @@ class FixSPPorePressure : public Fix {
   double last_surface_scale_;
   double dt_fluid_;              // undrained stability limit of the DEM step x every [s]
   // frozen geometry (geometry_tol > 0, see sp_operators.h): the reference state kept
-  // between refreshes. xs_, om_, kap_, the pair list's g and c, gradsurf_'s surface
-  // vectors (updated to first order) and last_surface_scale_ are those of the reference
+  // between refreshes. xs_, om_, kap_, the pair list and its c, fpairs_, aref_ (plus
+  // dA_, to first order) and last_surface_scale_ are those of the reference
   // configuration.
   bool ref_valid_;               // a reference is in place (false after setup: the next update refreshes)
   bool need_refresh_;            // neighbours moved more than tol h apart at the last update
@@ -163,7 +163,6 @@ class FixSPPorePressure : public Fix {
   bigint kept_lastcall_ = -1;    // the host rebuild the frozen geometry was last checked against
   std::vector<int> ref_tag_;     // tags of owned + ghost atoms at the reference (index check)
   double last_rel_ = 0.0;        // largest relative displacement / h at the last frozen update
-  int nonfinite_ = 0;            // non-finite p or force on this rank (compute_forces -> check_finite)
   bool p_in_sync_ = false;       // p_ holds the owned pressures (inside an update, see volumetric_strain)
   std::vector<double> ff_;       // contiguous copy of the fluid force columns (apply_forces)
   bool ff_valid_;
@@ -178,7 +177,7 @@ class FixSPPorePressure : public Fix {
   void refresh_geometry(bool force_rebuild);
   void initialize_new_atoms();
   void diffuse(double dt_total);
-  void compute_forces();
+  int compute_forces();          // returns this rank's count of non-finite p or force
   double surface_scale();
   bool geometry_frozen();
   bool candidates_valid();

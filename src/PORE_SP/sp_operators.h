@@ -755,7 +755,7 @@ inline void frozen_pair_data(const HalfPairList &L, const double *xs, const doub
                              const double *Lsym, FrozenPairs<R> &out)
 {
   const int nl = L.nlocal;
-  const size_t np = L.size() > 0 ? static_cast<size_t>(L.first[nl]) : 0;
+  const size_t np = static_cast<size_t>(L.first[nl]);  // the compacted pairs (first has nl + 1 entries)
   out.strain.resize(6 * np);
   out.force.resize(5 * np);
   auto Lv = [Lsym](int i, const double v[3], R *o) {

@@ -37,24 +37,19 @@ inline bool simd_available()
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 }
+#define PORESP_SIMD_TARGET __attribute__((target("avx2,fma"), flatten))
+#else
+inline bool simd_available() { return false; }
+#define PORESP_SIMD_TARGET  // no twin: the baseline code under the twin's name
+#endif
+
 // name_avx2(args...): name(args...) compiled for AVX2 + FMA
 #define PORESP_SIMD_TWIN(name)                                                                 \
   template <class... A>                                                                        \
-  __attribute__((target("avx2,fma"), flatten)) auto name##_avx2(A &&... a)                     \
-      ->decltype(name(std::forward<A>(a)...))                                                  \
+  PORESP_SIMD_TARGET auto name##_avx2(A &&... a)->decltype(name(std::forward<A>(a)...))        \
   {                                                                                            \
     return name(std::forward<A>(a)...);                                                        \
   }
-#else
-inline bool simd_available() { return false; }
-// no twin: the baseline code under the same name
-#define PORESP_SIMD_TWIN(name)                                                                 \
-  template <class... A>                                                                        \
-  auto name##_avx2(A &&... a)->decltype(name(std::forward<A>(a)...))                           \
-  {                                                                                            \
-    return name(std::forward<A>(a)...);                                                        \
-  }
-#endif
 
 PORESP_SIMD_TWIN(half_geometry)
 PORESP_SIMD_TWIN(half_divergence_diag)
@@ -65,6 +60,7 @@ PORESP_SIMD_TWIN(frozen_strain_surface)
 PORESP_SIMD_TWIN(frozen_interior_force)
 
 #undef PORESP_SIMD_TWIN
+#undef PORESP_SIMD_TARGET
 
 }  // namespace PoreSP
 

@@ -716,6 +716,14 @@ double max_abs(const std::vector<double> &a)
   for (double v : a) m = std::max(m, std::fabs(v));
   return m;
 }
+// max |a - b| / max |b| (or max |a - b| when b is zero)
+double max_rel(const std::vector<double> &a, const std::vector<double> &b)
+{
+  double d = 0.0;
+  for (size_t q = 0; q < a.size(); ++q) d = std::max(d, std::fabs(a[q] - b[q]));
+  const double n = max_abs(b);
+  return n > 0.0 ? d / n : d;
+}
 }  // namespace
 
 // A pair 2h apart to within 1e-9 h (g -> 0 at the support edge): every stored
@@ -763,17 +771,6 @@ TEST(Frozen, PairAtTheSupportEdge)
 // them, compute what the baseline sweeps compute: FMA rounds once where the baseline
 // rounds twice, so they agree to round-off (and the float store to its rounding), on a
 // jittered lattice with ghosts and two walls.
-namespace {
-double max_rel(const std::vector<double> &a, const std::vector<double> &b)
-{
-  double d = 0.0, n = 0.0;
-  for (size_t q = 0; q < a.size(); ++q) {
-    d = std::max(d, std::fabs(a[q] - b[q]));
-    n = std::max(n, std::fabs(b[q]));
-  }
-  return n > 0.0 ? d / n : d;
-}
-}  // namespace
 
 TEST(Simd, TwinsMatchBaseline)
 {
