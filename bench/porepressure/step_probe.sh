@@ -11,7 +11,9 @@
 # Printed: per thing, the mean DEM step (ms) at positions 1..10 after the update step,
 # and the sum over the interval minus that of "nothing".
 # Usage: bench/porepressure/step_probe.sh   (env: N (3000), RUNS (3), OUT)
-# Needs the bench pack (bench/porepressure/run.sh builds it once).
+# Needs the bench pack (bench/porepressure/run.sh builds it once). The patch is against
+# src/PORE_SP/fix_sp_porepressure.cpp as committed with it: after a change of that file
+# patch stops with an error, and the patch needs remaking.
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 source "$HERE/../bench_env.sh"
