@@ -363,43 +363,82 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
   double *gg = L.g.data(), *cc = L.c.data();
   if (pw) pw->resize(L.cj.size());
   double *ww = pw ? pw->data() : nullptr;
+  const bool wendland = kern.type == KERNEL_WENDLAND_C2;
+  // Per row, in passes, so that the arithmetic runs without branches: one candidate in
+  // six or seven lies in the skin shell, at random, and a test per pair ahead of the
+  // kernel and the division of the Laplacian weight mispredicts and stalls there
+  // (measured: the scalar division's wait was a third of the sweep). Pass 1: squared
+  // distances of the row's candidates; pass 2: the compaction, in candidate order (owned
+  // first, then ghosts); pass 3: kernel terms of the kept pairs; pass 4: the sums.
+  int maxrow = 0;
+  for (int i = 0; i < nl; ++i) maxrow = std::max(maxrow, L.cfirst[i + 1] - L.cfirst[i]);
+  std::vector<double> rr(maxrow), wv(maxrow), rv(maxrow);
+  double *r2s = rr.data(), *wk = wv.data(), *rk = rv.data();
+  const int *cj = L.cj.data();
   int n = 0;
   for (int i = 0; i < nl; ++i) {
     L.first[i] = n;
     const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2], vi = vol[i];
-    double si = 0.0;
-    // pair (i, k): stored if inside the support (returns true, W in w)
-    auto keep = [&](int k, double &w) -> bool {
+    const int b = L.cfirst[i], e = L.cfirst[i + 1];
+    int nown = 0;
+    for (int m = b; m < e; ++m) {
+      const int k = cj[m];
       const double dx = xi - xs[3 * k], dy = yi - xs[3 * k + 1], dz = zi - xs[3 * k + 2];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= cut2) return false;
-      double g;
-      const double r = std::sqrt(r2);
-      kern.eval_g(r, w, g);
-      jj[n] = k;
-      gg[n] = g;
-      cc[n] = cscale * laplacian_weight(g, r2, eta2);
-      if (ww) ww[n] = (r > 0.0) ? kern.dgdr(r) / r : 0.0;
-      ++n;
-      si += vol[k] * w;
-      return true;
-    };
+      r2s[m - b] = dx * dx + dy * dy + dz * dz;
+      nown += (k < nl) ? 1 : 0;
+    }
+    const int n0 = n;
+    for (int m = b; m < b + nown; ++m) {
+      jj[n] = cj[m];
+      gg[n] = r2s[m - b];
+      n += (r2s[m - b] < cut2) ? 1 : 0;
+    }
+    L.mid[i] = n;
+    for (int m = b + nown; m < e; ++m) {
+      jj[n] = cj[m];
+      gg[n] = r2s[m - b];
+      n += (r2s[m - b] < cut2) ? 1 : 0;
+    }
+    // pass 3 (gg holds r^2 until here); every kept pair has r < 2h
+    if (wendland) {
+      for (int t = n0; t < n; ++t) {
+        const double r2 = gg[t], r = std::sqrt(r2);
+        const double q = r * kern.inv_h, a = 1.0 - 0.5 * q, a3 = a * a * a;
+        const double g = -5.0 * kern.sigma * a3 * kern.inv_h * kern.inv_h;
+        wk[t - n0] = kern.sigma * a3 * a * (2.0 * q + 1.0);
+        rk[t - n0] = r;
+        gg[t] = g;
+        cc[t] = cscale * laplacian_weight(g, r2, eta2);
+      }
+    } else {
+      for (int t = n0; t < n; ++t) {
+        const double r2 = gg[t], r = std::sqrt(r2);
+        double w, g;
+        kern.eval_g(r, w, g);
+        wk[t - n0] = w;
+        rk[t - n0] = r;
+        gg[t] = g;
+        cc[t] = cscale * laplacian_weight(g, r2, eta2);
+      }
+    }
+    if (ww)
+      for (int t = n0; t < n; ++t) {
+        const double r = rk[t - n0];  // (frozen geometry only)
+        ww[t] = (r > 0.0) ? kern.dgdr(r) / r : 0.0;
+      }
+    // pass 4: S, owned neighbours at both ends
     int top = i;
-    const int e = L.cfirst[i + 1];
-    int m = L.cfirst[i];
-    // owned j (< nl) first: scatter to both ends
-    for (; m < e; ++m) {
-      const int k = L.cj[m];
-      if (k >= nl) break;
-      double w;
-      if (!keep(k, w)) continue;
+    double si = 0.0;
+    const int mm = L.mid[i];
+    for (int t = n0; t < mm; ++t) {
+      const int k = jj[t];
+      const double w = wk[t - n0];
+      si += vol[k] * w;
       S[k] += vi * w;
       top = std::max(top, k);
     }
-    L.mid[i] = n;
+    for (int t = mm; t < n; ++t) si += vol[jj[t]] * wk[t - n0];
     L.jmax[i] = top;
-    double w;
-    for (; m < e; ++m) keep(L.cj[m], w);  // ghosts: i only
     S[i] += si;
   }
   L.first[nl] = n;
