@@ -11,13 +11,16 @@ import datetime, os, re, statistics, sys
 md, cmd, params = sys.argv[1:4]
 MARK = "<!-- notes below are kept by interleaved.py -->"
 NAMES = {"10": "fix every 10", "1": "fix every 1"}
+# variant 0 is the control: the blocks between the plain ones carry no fix either
+# ("control"), and their ratio to the plain blocks around them shows what the method
+# reads when nothing differs
 
 
 def blocks(path):
     """[(kind, loop_s, pair_s, fix_s, run_s, refreshes, updates)] in log order."""
     out, cur = [], None
     for line in open(path):
-        m = re.match(r"BLOCK (plain|fix)", line)
+        m = re.match(r"BLOCK (plain|fix|control)", line)
         if m:
             cur = {"kind": m.group(1), "fix": None, "run": None, "refr": None, "upd": None}
             continue
@@ -52,6 +55,8 @@ for spec in sys.argv[4:]:
     b = blocks(path)
     ev = re.match(r"\d+", var).group(0)
     name = NAMES.get(ev, "fix every " + ev)
+    if ev == "0":
+        name = "control: no fix in either block (the method's own spread)"
     if "g" in var:
         name += ", geometry_tol"
     if "w" in var:

@@ -8,7 +8,8 @@
 # share does not.
 # Usage: bench/porepressure/interleaved.sh   (VARIANTS "10gw 10w", N=1000, R=8, 1 rank)
 # Env: VARIANTS (10 = every 10, 1 = every 1; suffix g = geometry_tol GTOL, w = the weak
-#      fluid KF_WEAK so the DEM does the plain deck's contact work), N, R, NP (ranks),
+#      fluid KF_WEAK so the DEM does the plain deck's contact work; 0 = the control, the
+#      same alternation with no fix at all, whose ratio should be 1), N, R, NP (ranks),
 #      GTOL, KF, KF_WEAK, N0, PERM, HOD, OUT, RESULTS (default INTERLEAVED.md here),
 #      LEAD=1 for one uncounted fix block before the first plain one (the process's
 #      first run then has the fix, as in bench.in, where LIGGGHTS allocates its lists).
@@ -32,7 +33,11 @@ for v in $VARIANTS; do
   case $v in *w*) kf=$KF_WEAK ;; esac
   case $v in *g*) gtol=$GTOL ;; esac
   log=$OUT/interleaved/log.np${NP}_$v
-  echo "variant $v: every $ev Kf $kf geometry_tol $gtol, $R fix blocks of $N steps on $NP rank(s)"
+  if [ "$ev" -eq 0 ]; then
+    echo "variant $v: the control (no fix), $R blocks of $N steps between plain ones on $NP rank(s)"
+  else
+    echo "variant $v: every $ev Kf $kf geometry_tol $gtol, $R fix blocks of $N steps on $NP rank(s)"
+  fi
   (cd "$OUT/interleaved" && $MPIRUN -np "$NP" stdbuf -oL "$BIN" -var out "$OUT/pack" -var dir "$HERE" \
       -var N "$N" -var R "$R" -var every "$ev" -var n0 "$N0" -var perm "$PERM" -var Kf "$kf" \
       -var hod "$HOD" -var gtol "$gtol" -var lead "$LEAD" -in "$HERE/interleaved.in" -log "$log" > "$log.screen" 2>&1) || {
