@@ -8,19 +8,14 @@ import platform
 import statistics
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from report_common import cpu_model, kept_notes  # noqa: E402
+
 raw, out, cmd = sys.argv[1:4]
 rows = list(csv.DictReader(open(raw)))
 MARK = "<!-- notes below are kept by report.py -->"
-notes = ""
-if os.path.exists(out):
-    t = open(out).read()
-    if MARK in t:
-        notes = t.split(MARK, 1)[1]
-cpu = "?"
-for ln in open("/proc/cpuinfo"):
-    if ln.startswith("model name"):
-        cpu = ln.split(":", 1)[1].strip()
-        break
+notes = kept_notes(out, MARK)
+cpu = cpu_model()
 groups = {}
 for r in rows:
     groups.setdefault((int(r["np"]), r["packing"], r["style"]), []).append(r)

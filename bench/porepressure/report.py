@@ -2,15 +2,12 @@
 """Median table of run.sh's raw.csv -> RESULTS.md (figures part; notes kept)."""
 import csv, datetime, glob, math, os, re, statistics, subprocess, sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from report_common import cpu_model, kept_notes  # noqa: E402
+
 raw, md, cmd, params, runs = sys.argv[1:6]
 rows = list(csv.DictReader(open(raw)))
 MARK = "<!-- notes below are kept by report.py -->"
-
-def cpu_model():
-    for line in open("/proc/cpuinfo"):
-        if line.startswith("model name"):
-            return line.split(":", 1)[1].strip()
-    return "?"
 
 def neighbours(path, h):
     """Mean number of other centres within 2h and within 2h+skin (interior and all)."""
@@ -137,10 +134,6 @@ lines.append("Raw figures (`loop_s` = Loop time; `pair_s` = its Pair part; `fix_
 lines.append("```")
 lines.append(open(raw).read().rstrip())
 lines.append("```\n")
-notes = ""
-if os.path.exists(md):
-    old = open(md).read()
-    if MARK in old:
-        notes = old.split(MARK, 1)[1]
+notes = kept_notes(md, MARK)
 with open(md, "w") as f:
     f.write("\n".join(lines) + "\n" + MARK + notes)
