@@ -1055,12 +1055,14 @@ double FixSPPorePressure::surface_scale()
   // sums: 0 x.a, 1 interior S, 2 interior count, 3 solid volume
   double loc[4] = {0.0, 0.0, 0.0, 0.0};
   double smax = 0.0;
+  // with no periodic axis every image flag is 0: the unwrapped position is x itself
+  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double *a = &gradsurf_[6 * i + 3];
     const double om = s[i][COL_OMEGA];
-    double xu[3];
-    domain->unmap(x[i], atom->image[i], xu);
+    double xu[3] = {x[i][0], x[i][1], x[i][2]};
+    if (periodic) domain->unmap(x[i], atom->image[i], xu);
     // only non-periodic axes have a surface: the identity holds per bounded axis
     for (int d = 0; d < dim_; ++d)
       if (!domain->periodicity[d]) loc[0] += xu[d] * a[d];

@@ -363,7 +363,6 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
   double *gg = L.g.data(), *cc = L.c.data();
   if (pw) pw->resize(L.cj.size());
   double *ww = pw ? pw->data() : nullptr;
-  const bool wendland = kern.type == KERNEL_WENDLAND_C2;
   // Per row, in passes, so that the arithmetic runs without branches: one candidate in
   // six or seven lies in the skin shell, at random, and a test per pair ahead of the
   // kernel and the division of the Laplacian weight mispredicts and stalls there
@@ -400,26 +399,14 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
       n += (r2s[m - b] < cut2) ? 1 : 0;
     }
     // pass 3 (gg holds r^2 until here); every kept pair has r < 2h
-    if (wendland) {
-      for (int t = n0; t < n; ++t) {
-        const double r2 = gg[t], r = std::sqrt(r2);
-        const double q = r * kern.inv_h, a = 1.0 - 0.5 * q, a3 = a * a * a;
-        const double g = -5.0 * kern.sigma * a3 * kern.inv_h * kern.inv_h;
-        wk[t - n0] = kern.sigma * a3 * a * (2.0 * q + 1.0);
-        rk[t - n0] = r;
-        gg[t] = g;
-        cc[t] = cscale * laplacian_weight(g, r2, eta2);
-      }
-    } else {
-      for (int t = n0; t < n; ++t) {
-        const double r2 = gg[t], r = std::sqrt(r2);
-        double w, g;
-        kern.eval_g(r, w, g);
-        wk[t - n0] = w;
-        rk[t - n0] = r;
-        gg[t] = g;
-        cc[t] = cscale * laplacian_weight(g, r2, eta2);
-      }
+    for (int t = n0; t < n; ++t) {
+      const double r2 = gg[t], r = std::sqrt(r2);
+      double w, g;
+      kern.eval_g(r, w, g);
+      wk[t - n0] = w;
+      rk[t - n0] = r;
+      gg[t] = g;
+      cc[t] = cscale * laplacian_weight(g, r2, eta2);
     }
     if (ww)
       for (int t = n0; t < n; ++t) {
