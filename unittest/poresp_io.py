@@ -7,7 +7,9 @@ def thermo(logfile="log.lammps"):
     """All thermo blocks of a log, concatenated: dict column -> numpy array.
     LIGGGHTS names the columns of f_ID[n], c_ID and v_name without the prefix, LAMMPS
     with it; a prefixed column is also found under the LIGGGHTS name, so one checker
-    reads both hosts' logs."""
+    reads both hosts' logs. A later block whose header extends the first one's (columns
+    appended, e.g. a fluid's columns from stage 2 on) is kept; its new columns are NaN
+    before it. Blocks with another header are skipped."""
     cols, rows = None, []
     with open(logfile, errors="replace") as fh:
         lines = fh.read().splitlines()
@@ -17,6 +19,9 @@ def thermo(logfile="log.lammps"):
         if ln and ln[0] == "Step":
             hdr = ln
             if cols is None:
+                cols = hdr
+            elif len(hdr) > len(cols) and hdr[:len(cols)] == cols:
+                rows = [r + [float("nan")] * (len(hdr) - len(cols)) for r in rows]
                 cols = hdr
             i += 1
             while i < len(lines):

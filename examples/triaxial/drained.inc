@@ -4,10 +4,12 @@
 # so contacts and bonds carry sigma - p. Use with triaxial.in: -var fluid drained.inc.
 # Variables: p0 [Pa] (back pressure), perm [m^2] (high enough that the sample drains within
 # the loading: H^2 mu n / (k K_f) << time to the peak), n0, every.
-variable p0    index 5e6
+# p0: the back pressure [Pa], a variable of triaxial.in (-var p0 ...)
 variable perm  index 1e-12
 variable n0    index 0.15
 variable every index 5
 fix pp all sp/porepressure n0 ${n0} Kf 2.2e9 viscosity 1e-3 permeability ${perm} p_init ${p0} every ${every} &
     drained_wall base ${p0} drained_wall top ${p0} drained_wall xlo ${p0} drained_wall xhi ${p0} &
     drained_wall ylo ${p0} drained_wall yhi ${p0}
+# from here the walls servo the total sigma3 (triaxial.in: conf = sigma3 - pdry)
+variable pdry equal 0

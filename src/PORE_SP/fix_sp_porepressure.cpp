@@ -390,7 +390,9 @@ void FixSPPorePressure::check(const PoreSP::Status &s)
 void FixSPPorePressure::push_wall_pressures()
 {
   const std::vector<double> &pw = core_->wall_pressure();
-  for (size_t k = 0; k < walls_.size() && k < pw.size(); ++k) walls_[k].fix->set_fluid_pressure(pw[k] - P_.p_ref);
+  const std::vector<double> &kw = core_->wall_stiffness();
+  for (size_t k = 0; k < walls_.size() && k < pw.size(); ++k)
+    walls_[k].fix->set_fluid_pressure(pw[k] - P_.p_ref, kw[k]);
 }
 
 void FixSPPorePressure::setup(int vflag)

@@ -49,7 +49,7 @@ FixSPWallServo::FixSPWallServo(LAMMPS *lmp, int narg, char **arg)
       axis_(-1), side_(0), x0_(0.0), mode_(MODE_FIXED),
       Ew_(0.0), nuw_(0.0), Ew_set_(false), nuw_set_(false),
       beta_(0.1), gain_(0.0), vmax_(0.0), alpha_(AUTO_ALPHA),
-      rmin_(0.0), xw_(0.0), vw_(0.0), vnext_(0.0), fluid_p_(0.0)
+      rmin_(0.0), xw_(0.0), vw_(0.0), vnext_(0.0), fluid_p_(0.0), fluid_k_(0.0)
 {
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Fix sp/wall/servo requires an atom style with per-particle radius and "
@@ -364,7 +364,8 @@ void FixSPWallServo::wall_forces()
     const double Ft = eval(target_) * A;
     if (vmax_ <= 0.0 && rmin_ <= 0.0) find_rmin();
     // opening moves a lo face to -axis, a hi face to +axis
-    double vn = PoreSP::servo_velocity(Fw, Ft, -side_, gain_, glob[1], glob[2], update->dt,
+    // the fluid's stiffness counts with the contacts' (set by fix sp/porepressure)
+    double vn = PoreSP::servo_velocity(Fw, Ft, -side_, gain_, glob[1] + fluid_k_ * A, glob[2], update->dt,
                                        alpha_, vmax_in_use());
     // one wall on every rank, bit for bit
     MPI_Bcast(&vn, 1, MPI_DOUBLE, 0, world);
@@ -379,16 +380,16 @@ double FixSPWallServo::compute_vector(int n)
 
 /* ---------------------------------------------------------------------- */
 // Global restart: wall position, velocity of the last step, servo velocity of the next,
-// the pore pressure on the wall (the wall's setup servos on it before the fluid's fix
-// has run its own).
+// the pore pressure on the wall and its fluid stiffness (the wall's setup servos on them
+// before the fluid's fix has run its own).
 
 void FixSPWallServo::write_restart(FILE *fp)
 {
-  double list[4] = {xw_, vw_, vnext_, fluid_p_};
+  double list[5] = {xw_, vw_, vnext_, fluid_p_, fluid_k_};
   if (comm->me == 0) {
-    int size = 4 * sizeof(double);
+    int size = 5 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 4, fp);
+    fwrite(list, sizeof(double), 5, fp);
   }
 }
 
@@ -399,6 +400,7 @@ void FixSPWallServo::restart(char *buf)
   vw_ = list[1];
   vnext_ = list[2];
   fluid_p_ = list[3];
+  fluid_k_ = list[4];
   out_[OUT_POSITION] = xw_;
 }
 

@@ -49,7 +49,12 @@ class FixSPWallServo : public Fix {
   int axis() const { return axis_; }
   double position() const { return xw_; }
   double area();
-  void set_fluid_pressure(double p) { fluid_p_ = p; }
+  // and its undrained stiffness per area [Pa/m], which the servo adds to its contacts'
+  void set_fluid_pressure(double p, double k_per_area)
+  {
+    fluid_p_ = p;
+    fluid_k_ = k_per_area;
+  }
   // whether the target is a variable whose formula contains text (fix sp/porepressure
   // warns when a target reads its pressure)
   bool target_mentions(const char *text) const;
@@ -86,6 +91,7 @@ class FixSPWallServo : public Fix {
   double vw_;         // velocity over the current step
   double vnext_;      // servo velocity for the next step
   double fluid_p_;    // pore pressure on the wall above p_ref [Pa]
+  double fluid_k_;    // its undrained stiffness per area [Pa/m]
   double out_[NOUT];
 
   double number(const char *kw, const char *val);

@@ -677,27 +677,37 @@ void Update::traction_normalisation(const Frame &f, Comm &c, bool scale)
 // rho_f g.x over the grains within a diameter of the plane (a drained wall: its value,
 // which the diffusion holds on the plane). With gravity that is the push on the wall
 // beyond the exterior's hydrostatic pressure there, p_ref + rho_f g.x_wall: the servo
-// targets are total stresses less the exterior fluid's.
+// targets are total stresses less the exterior fluid's. Also the wall's undrained fluid
+// stiffness per area, the mean alpha^2/S_s of those grains over h (a wall step dx
+// strains the grains within about h of it by dx/h); zero on a drained wall.
 void Update::wall_pressures(const Frame &f, double *const *rows, Comm &c)
 {
   const size_t nw = f.walls.size();
-  std::vector<double> q(2 * nw, 0.0);
+  std::vector<double> q(3 * nw, 0.0);
   for (size_t k = 0; k < nw; ++k) {
     const Plane &w = f.walls[k];
     for (int i = 0; i < nlocal; ++i) {
       if (!f.active[i]) continue;
       if (std::fabs(f.x[3 * i + w.axis] - w.pos) > 2.0 * f.radius[i]) continue;
-      q[2 * k] += omh[i] * u[i];
-      q[2 * k + 1] += omh[i];
+      q[3 * k] += omh[i] * u[i];
+      q[3 * k + 1] += omh[i];
+      q[3 * k + 2] += omh[i] * P_.alpha * P_.alpha / P_.storage(rows[i][COL_N]);
     }
   }
-  if (nw) c.sum(q.data(), static_cast<int>(2 * nw));
+  if (nw) c.sum(q.data(), static_cast<int>(3 * nw));
   wall_p_.assign(nw, P_.p_ref);
+  wall_k_.assign(nw, 0.0);
   for (size_t k = 0; k < nw; ++k)
-    if (q[2 * k + 1] > 0.0) wall_p_[k] = q[2 * k] / q[2 * k + 1];
+    if (q[3 * k + 1] > 0.0) {
+      wall_p_[k] = q[3 * k] / q[3 * k + 1];
+      wall_k_[k] = q[3 * k + 2] / q[3 * k + 1] / P_.h;
+    }
   for (const DrainedPlane &d : f.drained_walls)
     for (size_t k = 0; k < nw; ++k)
-      if (f.walls[k].axis == d.axis && f.walls[k].pos == d.pos) wall_p_[k] = d.value;
+      if (f.walls[k].axis == d.axis && f.walls[k].pos == d.pos) {
+        wall_p_[k] = d.value;
+        wall_k_[k] = 0.0;
+      }
 }
 
 Status Update::forces(const Frame &f, double *const *rows, Comm &c, bool scale)

@@ -209,6 +209,10 @@ class Update {
   // grains touching it (a drained wall's own value), less rho_f g.x with gravity. The
   // wall adds (p - p_ref) A.
   const std::vector<double> &wall_pressure() const { return wall_p_; }
+  // The undrained fluid stiffness of each wall per area [Pa/m] (0 on a drained wall): a
+  // stress servo counts it with its contacts' stiffness, or the fluid's delayed push
+  // makes it overshoot (water: alpha^2/S_s ~ 15 GPa, above the contacts').
+  const std::vector<double> &wall_stiffness() const { return wall_k_; }
   double body_volume() const { return vbody_; }
   double interior_solid_fraction() const { return phi_int_; }
   double laplacian_scale() const { return mbar_; }
@@ -249,7 +253,7 @@ class Update {
   std::vector<ImageTerm> img_;
   std::vector<double> lap_;
   std::vector<double> force_;    // fluid force of the owned, 3 per particle
-  std::vector<double> wall_p_;
+  std::vector<double> wall_p_, wall_k_;
   double vbody_ = 0.0;   // the body's bulk volume (traction, force normalisation)
   double phi_int_ = 0.0; // interior solid fraction
   double mbar_ = 1.0;    // interior mean of tr M / dim (Laplacian scale)

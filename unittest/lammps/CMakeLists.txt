@@ -62,16 +62,9 @@ foreach(np 1 2)
                    FILES pack_lattice.inc CHECK ${PP}/check_restart.py TIMEOUT 300)
   lmp_ranks(lmp_restart_wall_np${np} ${np})
 endforeach()
-# DISABLED (open defect): on 2 ranks this deck deadlocks in about 1 run of 4 (5 of 20 here,
-# OMPI_MCA_mpi_yield_when_idle=1), in the post_run of its 'run 0': rank 0 waits in fix
-# sp/porepressure's MPI_Allreduce, rank 1 in FixNeighHistory::pre_exchange_newton's
-# reverse_comm_fix, so a collective is missing or extra on one rank before it. Not found yet.
-# On 1 rank the same deck crashes when run without mpirun (13 of 15 runs: SIGSEGV in
-# FixNeighHistory::unpack_restart, called from PairGranular::init_style -> replace_fix
-# after read_restart; or abort, or hang), and failed once in three suites under mpirun:
-# the per-atom restart data of the LAMMPS host's restart path are read wrongly. Open defect;
-# the LIGGGHTS restart tests (pp_restart*) stay.
-set_tests_properties(lmp_restart_wall_np1 lmp_restart_wall_np2 PROPERTIES DISABLED TRUE)
+# The deck re-issues pair_style/pair_coeff after read_restart: LAMMPS 29Sep2021's
+# PairGranular leaves its history flags uninitialised when read_restart re-creates it
+# (garbage history sizes: SIGSEGV in FixNeighHistory on 1 rank, deadlock on 2).
 
 # Gravity from fix gravity (Fix::extract): a sealed bar stays hydrostatic (1e-9).
 poresp_deck_test(NAME lmp_hydrostatic EXE lmp-poresp DECK hydrostatic.in FILES pack_lattice.inc

@@ -97,6 +97,15 @@ poresp_deck_test(NAME rig_triax_drained DECK ${EX}/triaxial/triaxial.in NP 1 CHE
                  VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 fluid=${EX}/triaxial/drained.inc p0=5e6
                  CHECK_ARGS effective 1e7 5e6 ${CASES}/rig_triax_5e6 0.05 TIMEOUT 600)
 set_tests_properties(rig_triax_drained PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_triax" DEPENDS rig_triax_5e6)
+# sealed and undrained (rate.inc at k = 1e-19: the water cannot move within the run) in
+# the servo walls at total sigma3 = p0 = 5 MPa, at rest: walls within 1%, mean pore
+# pressure within 2% (the servo counts the water's stiffness, alpha^2/S_s = 15 GPa; without
+# it walls and pressure rang at +-50%) - coupling issue, wall convention in the hard regime
+poresp_deck_test(NAME rig_sealed_servo DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
+                 VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=5e6 p0=5e6
+                      fluid=${EX}/triaxial/rate.inc perm=1e-19 every=1 erate=0 nconf=200 nsteps=1000 nthermo=100
+                 CHECK_ARGS sealed 5e6 5e6 TIMEOUT 120)
+set_tests_properties(rig_sealed_servo PROPERTIES FIXTURES_REQUIRED rig_prism)
 add_test(NAME rig_envelope
          COMMAND ${PORESP_PYTHON} ${EX}/triaxial/envelope.py
                  --triax ${CASES}/rig_triax_2e6 ${CASES}/rig_triax_5e6 ${CASES}/rig_triax_1e7

@@ -25,6 +25,12 @@
                            pressure P0 (drained.inc): sigma3 held, and its peak q within TOL of
                            the dry run in REF_DIR at sigma3 - P0 (Terzaghi: contacts and bonds
                            carry sigma - p).
+  sealed SIG3 P0         : a sealed, undrained sample (rate.inc at a tiny permeability) in the
+                           servo walls at total SIG3, pore water at P0, no axial loading: the
+                           side walls hold SIG3 within 1% and the mean pore pressure stays within
+                           2% of its value (0.5% over the second half), no bond breaks. The
+                           servo counts the water's stiffness; without it the walls and the
+                           pressure ring at +-50%.
 """
 import os
 import sys
@@ -140,6 +146,20 @@ elif mode == "effective":
     assert abs(c["s3"] / sig3 - 1) <= 0.02, "the side walls did not hold the total sigma3 within 2% at the peak"
     assert abs(rs3 / (sig3 - p0) - 1) <= 0.02, "the dry reference is not at sigma3 - p0"
     assert abs(c["peak"] / rq - 1) <= tol, f"peak q off the dry run at sigma3 - p0 by more than {tol}"
+elif mode == "sealed":
+    sig3, p0 = float(sys.argv[2]), float(sys.argv[3])
+    th = rigs.thermo("log.lammps")
+    k = np.nonzero(th["stage"] == 2)[0]
+    s3, p, nb = th["s3"][k[1:]], th["pp[1]"][k[1:]], th["nbond"][k]
+    e3 = np.max(np.abs(s3 / sig3 - 1))
+    ep = np.max(np.abs(p / p0 - 1))
+    ep2 = np.max(np.abs(p[len(p) // 2:] / p0 - 1))
+    print(f"sealed: {len(k)} rows of stage 2, max |s3/sigma3 - 1| {e3:.2e}, max |p/p0 - 1| {ep:.2e} "
+          f"({ep2:.2e} over the second half), bonds {nb[0]:.0f} -> {nb[-1]:.0f}")
+    assert len(k) >= 8, "too few thermo rows in stage 2"
+    assert e3 <= 0.01, "the side walls did not hold sigma3 within 1%"
+    assert ep <= 0.02 and ep2 <= 0.005, "the mean pore pressure drifted or rang"
+    assert nb[-1] == nb[0], "bonds broke in a sample at rest"
 else:
     raise SystemExit(f"unknown mode {mode}")
 print("OK")
