@@ -4,7 +4,7 @@
 # loading (Pi >> 1) is undrained, and a dilating sample then sucks its pore pressure down
 # (dilatancy hardening) to the cavitation pressure pcav. Pi = erate L^2 S_s mu / perm is
 # printed by the fix. Use with triaxial.in: -var fluid rate.inc.
-# Variables: p0 [Pa], perm [m^2], n0, every, pcav [Pa] (gauge vapour pressure: -9.8e4 at
+# Variables: mode (coupled, undrained), perm [m^2], n0, every, pcav [Pa] (gauge vapour pressure: -9.8e4 at
 # 1 atm exterior), visc [Pa s], ppextra (more keywords of fix sp/porepressure).
 # p0: the back pressure [Pa], a variable of triaxial.in (-var p0 ...)
 variable perm  index 1e-17
@@ -12,8 +12,9 @@ variable n0    index 0.15
 variable every index 2
 variable pcav  index -9.8e4
 variable visc  index 1e-3
+variable mode  index coupled
 variable ppextra index " "
-fix pp all sp/porepressure n0 ${n0} Kf 2.2e9 viscosity ${visc} permeability ${perm} p_init ${p0} &
+fix pp all sp/porepressure mode ${mode} n0 ${n0} Kf 2.2e9 viscosity ${visc} permeability ${perm} p_init ${p0} &
     every ${every} cavitation ${pcav} drained_wall base ${p0} drained_wall top ${p0} &
     wall xlo wall xhi wall ylo wall yhi ${ppextra}
 # thermo: mean, min, max pore pressure [Pa], cavity volume [m^3], mean DEM strain, V_body [m^3]

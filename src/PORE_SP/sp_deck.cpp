@@ -75,7 +75,13 @@ void parse(int narg, const char *const *arg, Deck &d)
     auto is = [&](const char *name) { return std::strcmp(kw, name) == 0; };
     const char *v = (iarg + 1 < narg) ? arg[iarg + 1] : "";
     int used = 2;
-    if (is("kernel")) {
+    if (is("mode")) {
+      need(1);
+      if (!std::strcmp(v, "coupled")) P.mode = MODE_COUPLED;
+      else if (!std::strcmp(v, "undrained")) P.mode = MODE_UNDRAINED;
+      else if (!std::strcmp(v, "drained")) P.mode = MODE_DRAINED;
+      else fail("mode '%s' unknown (coupled, undrained or drained)", v);
+    } else if (is("kernel")) {
       need(1);
       if (!std::strcmp(v, "wendland")) P.kernel = KERNEL_WENDLAND_C2;
       else if (!std::strcmp(v, "cubic")) P.kernel = KERNEL_CUBIC_SPLINE;
@@ -188,6 +194,12 @@ void parse(int narg, const char *const *arg, Deck &d)
   Biot b;
   if (const char *why = biot_from(P.Kf, P.Ks, alpha_in, Kd_in, b)) fail("%s", why);
   P.alpha = b.alpha;
+  P.Kd = b.Kd;
+  if (P.mode == MODE_DRAINED) {
+    bool any = !d.drained.empty();
+    for (const WallSpec &w : d.walls) any = any || w.drained;
+    if (!any) fail("mode drained needs a drained boundary (keyword drained or drained_wall)");
+  }
 }
 }  // namespace
 

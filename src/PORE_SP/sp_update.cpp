@@ -2,6 +2,7 @@
 #include "sp_update.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -335,6 +336,95 @@ void Update::pressure_bounds(const Frame &f, double *const *rows)
     }
 }
 
+// Mode drained: every grain at the drained boundaries' one value (+ rho_f g.x with
+// gravity), the steady state of a uniformly drained body. Different boundary values
+// would drive a steady flow, which this mode does not solve.
+Status Update::drained_state(const Frame &f, double *const *rows)
+{
+  Status s;
+  double v = 0.0;
+  int nv = 0;
+  auto take = [&](double x) {
+    if (nv && std::fabs(x - v) > 1e-12 * std::max(std::fabs(x), std::fabs(v))) {
+      s.code = Status::MODE;
+      char msg[256];
+      snprintf(msg, sizeof(msg), "mode drained: the drained boundaries hold different pressures (%g and %g Pa); "
+               "the steady flow between them is not modelled, use mode coupled", v, x);
+      s.message = msg;
+    }
+    v = x;
+    ++nv;
+  };
+  for (int k = 0; k < f.nheld; ++k) take(f.held_p[k]);
+  for (const DrainedPlane &w : f.drained_walls) take(w.value);
+  if (s.code != Status::OK) return s;
+  if (!nv) {
+    s.code = Status::MODE;
+    s.message = "mode drained needs a drained boundary (keyword drained or drained_wall)";
+    return s;
+  }
+  const bool grav = P_.gravity();
+  for (int i = 0; i < nlocal; ++i)
+    if (f.active[i]) {
+      rows[i][COL_P] = v + (grav ? gx(f.x + 3 * i) : 0.0);
+      rows[i][COL_CAV] = 0.0;
+    }
+  return s;
+}
+
+double Update::drainage_length(const Frame &f, Comm &c, bool *sealed)
+{
+  const double INF = std::numeric_limits<double>::infinity();
+  std::vector<double> d(nall, INF);
+  for (int i = 0; i < nlocal; ++i) {
+    if (!f.active[i]) continue;
+    if (f.held && f.held[i] >= 0) d[i] = 0.0;
+    for (const DrainedPlane &w : f.drained_walls) d[i] = std::min(d[i], std::fabs(f.x[3 * i + w.axis] - w.pos));
+  }
+  double any = 0.0;
+  for (int i = 0; i < nlocal; ++i)
+    if (d[i] < INF) any = 1.0;
+  c.max(&any, 1);
+  *sealed = any == 0.0;
+  if (*sealed) {
+    double ext[6] = {-1e300, -1e300, -1e300, -1e300, -1e300, -1e300};  // max x, max -x
+    for (int i = 0; i < nlocal; ++i)
+      if (f.active[i])
+        for (int k = 0; k < 3; ++k) {
+          ext[k] = std::max(ext[k], f.x[3 * i + k]);
+          ext[3 + k] = std::max(ext[3 + k], -f.x[3 * i + k]);
+        }
+    c.max(ext, 6);
+    double L = 0.0;
+    for (int k = 0; k < P_.dim; ++k)
+      if (ext[k] > -1e300) L = std::max(L, 0.5 * (ext[k] + ext[3 + k]));
+    return L;
+  }
+  // Bellman-Ford relaxation along the kernel pairs: each rank improves its owned grains
+  // from their neighbours (the half list holds every pair of an owned grain on its rank),
+  // then forwards to the ghosts, until nothing changes anywhere
+  for (int it = 0; it < 100000; ++it) {
+    c.forward(d.data(), 1);
+    double changed = 0.0;
+    for (int i = 0; i < nlocal; ++i)
+      for (int q = pairs.first[i]; q < pairs.first[i + 1]; ++q) {
+        const int j = pairs.j[q];
+        const double *a = &xs[3 * static_cast<size_t>(i)], *b = &xs[3 * static_cast<size_t>(j)];
+        const double r = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                                   (a[2] - b[2]) * (a[2] - b[2]));
+        if (d[j] + r < d[i] * (1.0 - 1e-12)) { d[i] = d[j] + r; changed = 1.0; }
+        if (j < nlocal && d[i] + r < d[j] * (1.0 - 1e-12)) { d[j] = d[i] + r; changed = 1.0; }
+      }
+    c.max(&changed, 1);
+    if (changed == 0.0) break;
+  }
+  double L = 0.0;
+  for (int i = 0; i < nlocal; ++i)
+    if (f.active[i] && d[i] < INF) L = std::max(L, d[i]);
+  c.max(&L, 1);
+  return L;
+}
+
 // Source over the interval: porosity, strains, and dp = -alpha deps / S_s (S_s of the
 // porosity before the increment), with the cavity taking what p cannot.
 Status Update::source(const Frame &f, double *const *rows, double dt, Comm &c)
@@ -350,7 +440,7 @@ Status Update::source(const Frame &f, double *const *rows, double dt, Comm &c)
     r[COL_N] = porosity_after(r[COL_N], deps, P_.n_min, P_.n_max, &clamped);
     r[COL_EPSV] += deps;
     r[COL_EPSDOT] = (dt > 0.0) ? deps / dt : 0.0;
-    if (!(f.held && f.held[i] >= 0)) {
+    if (!(f.held && f.held[i] >= 0) && P_.mode != MODE_DRAINED) {
       r[COL_P] -= P_.alpha * deps / ss[i];
       cavitation(r[COL_P], r[COL_CAV], ss[i], P_.p_cav);
     }
@@ -702,6 +792,7 @@ void Update::wall_pressures(const Frame &f, double *const *rows, Comm &c)
       wall_p_[k] = q[3 * k] / q[3 * k + 1];
       wall_k_[k] = q[3 * k + 2] / q[3 * k + 1] / P_.h;
     }
+  if (P_.mode == MODE_DRAINED) wall_k_.assign(nw, 0.0);  // the water flows away: no stiffness
   for (const DrainedPlane &d : f.drained_walls)
     for (size_t k = 0; k < nw; ++k)
       if (f.walls[k].axis == d.axis && f.walls[k].pos == d.pos) {
@@ -767,6 +858,10 @@ Status Update::prepare(const Frame &f, double *const *rows, Comm &c)
   refresh(f, rows, c);
   init_new(f, rows);
   pressure_bounds(f, rows);
+  if (P_.mode == MODE_DRAINED) {
+    const Status s = drained_state(f, rows);
+    if (s.code != Status::OK) return s;
+  }
   // the strain sweep with no displacement: the force needs its correction and surface
   disp.assign(3 * static_cast<size_t>(nall), 0.0);
   full_.strain(*this, f, c);
@@ -791,9 +886,20 @@ Status Update::advance(const Frame &f, double *const *rows, double dt, Comm &c)
   Status s = source(f, rows, dt, c);
   if (s.code != Status::OK) return s;
   pressure_bounds(f, rows);
+  if (P_.mode == MODE_DRAINED) {
+    s = drained_state(f, rows);
+    if (s.code != Status::OK) return s;
+  }
   working_pressure(f, rows, c);
-  s = diffuse(f, rows, dt, c);
-  if (s.code != Status::OK) return s;
+  if (P_.mode == MODE_COUPLED) {
+    const auto t0 = std::chrono::steady_clock::now();
+    s = diffuse(f, rows, dt, c);
+    t_diffuse_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (s.code != Status::OK) return s;
+  } else {
+    nsub_ = 0;
+    dt_limit_ = 0.0;
+  }
   s = forces(f, rows, c, !frozen_now_);
   if (s.code != Status::OK) return s;
   if (!frozen_now_ && P_.geometry_tol > 0.0) frozen_.capture(*this, f);

@@ -18,6 +18,7 @@
 //   source     n (1/K_f - 1/K_s) dp = -alpha deps  (DEM form of Biot's storage)
 //   diffusion  S_s dp/dt = div(kappa grad (p - rho_f g.x)), explicit, sub-cycled
 //   cavitation p >= p_cav, the deficit kept as a cavity volume that refills first
+//   modes      undrained: no diffusion; drained: p = the drained boundaries' value
 //   force      F_i = -Omega^_i L_i G_i                  (corrected difference gradient)
 //                    + psi_i (u_i - p_ref) C (a_i - a~)  (traction at detected surfaces)
 //                    - V_i rho_f g                       (Archimedes)
@@ -57,13 +58,20 @@ enum Column {
   NCOL
 };
 
+// What the fix models (keyword mode): the full storage-diffusion equation, its undrained
+// limit (storage and force, no flow: Pi >> 1), or its drained limit (p held at the
+// drained boundaries' value everywhere: Pi << 1).
+enum Mode { MODE_COUPLED = 0, MODE_UNDRAINED, MODE_DRAINED };
+
 struct Params {
+  Mode mode = MODE_COUPLED;
   KernelType kernel = KERNEL_WENDLAND_C2;
   int dim = 3;
   double h = 0.0;                 // smoothing length [m], fixed by the host
   double n0 = 0.1, n_min = 1.0e-4, n_max = 0.95;
   double Kf = 2.2e9, Ks = std::numeric_limits<double>::infinity();
   double alpha = 1.0;             // Biot, 1 - K_d/K_s (sp_poro.h: biot_from)
+  double Kd = std::numeric_limits<double>::quiet_NaN();  // drained modulus if given (scene numbers)
   double mu = 1.0e-3, k0 = 1.0e-15;
   bool kozeny = false;
   double k_cap = std::numeric_limits<double>::infinity();  // Kozeny-Carman bound [m^2]
@@ -102,6 +110,7 @@ struct Frame {
   const int *tag = nullptr;        // owned + ghost
   const int *held = nullptr;       // owned: -1 free, else index into held_p (drained group)
   const double *held_p = nullptr;  // pressures of the drained groups
+  int nheld = 0;                   // number of drained groups (entries of held_p)
   double skin = 0.0;
   bool host_rebuilt = true;        // the host rebuilt its lists: indices may have changed
   int periodic[3] = {0, 0, 0};
@@ -115,7 +124,7 @@ struct Frame {
 };
 
 struct Status {
-  enum Code { OK = 0, UNSTABLE, NONFINITE, SUBSTEPS } code = OK;
+  enum Code { OK = 0, UNSTABLE, NONFINITE, SUBSTEPS, MODE } code = OK;
   std::string message;
 };
 
@@ -219,6 +228,13 @@ class Update {
   // the interior force of owned i as applied: -Omega^_i L_i G_i, normalised to V_body
   double interior_force(int i, int d) const { return vscale_ * fint[3 * static_cast<size_t>(i) + d]; }
   size_t memory_bytes() const;
+  // Drainage length [m] (collective; after prepare): the longest path through the pack
+  // from a grain to a drained boundary (drained groups and drained walls), along kernel
+  // pairs. Without a drained boundary (*sealed = true) half the body's largest extent,
+  // the length over which the flow evens out pressures inside it.
+  double drainage_length(const Frame &f, Comm &c, bool *sealed);
+  // wall time spent in the diffusion sub-cycles since construction [s]
+  double diffusion_seconds() const { return t_diffuse_; }
 
   // ---- arrays shared with the geometries (owned rows unless noted) ----
   int nlocal = 0, nall = 0;
@@ -263,6 +279,7 @@ class Update {
   double dt_limit_ = 0.0;
   long nrefresh_ = 0;
   bool frozen_now_ = false;
+  double t_diffuse_ = 0.0;
 
   void refresh(const Frame &f, double *const *rows, Comm &c);
   bool candidates_valid(const Frame &f, Comm &c) const;
@@ -276,6 +293,7 @@ class Update {
   Status forces(const Frame &f, double *const *rows, Comm &c, bool scale);
   void working_pressure(const Frame &f, double *const *rows, Comm &c);
   void pressure_bounds(const Frame &f, double *const *rows);
+  Status drained_state(const Frame &f, double *const *rows);
   double gx(const double *x) const;  // rho_f g . x
 
   friend class FullGeometry;

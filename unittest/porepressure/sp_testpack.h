@@ -101,6 +101,7 @@ struct TestPack {
     f.tag = tag.data();
     f.held = held.data();
     f.held_p = held_p.data();
+    f.nheld = static_cast<int>(held_p.size());
     f.skin = skin;
     f.host_rebuilt = true;
     for (int d = 0; d < 3; ++d) {

@@ -85,6 +85,14 @@ TEST(Deck, Defaults)
   EXPECT_LT(d.P.surface_scale, 0.0);  // auto
   EXPECT_EQ(d.P.geometry_tol, 0.0);
   EXPECT_TRUE(d.gravity_fix.empty());
+  EXPECT_EQ(d.P.mode, MODE_COUPLED);
+  EXPECT_TRUE(std::isnan(d.P.Kd));
+  Deck m;
+  ASSERT_EQ(parse("n0 0.1 permeability 1e-15 mode undrained Kd 1e10", m), "");
+  EXPECT_EQ(m.P.mode, MODE_UNDRAINED);
+  EXPECT_EQ(m.P.Kd, 1e10);
+  ASSERT_EQ(parse("n0 0.1 permeability 1e-15 mode drained drained_wall top 2e6", m), "");
+  EXPECT_EQ(m.P.mode, MODE_DRAINED);
   Deck g;
   ASSERT_EQ(parse("n0 0.1 permeability 1e-15 gravity 1000 grav", g), "");
   EXPECT_EQ(g.gravity_fix, "grav");
@@ -111,6 +119,8 @@ TEST(Deck, ErrorTexts)
   EXPECT_EQ(err("gravity -1 0 0 -9.81"), "gravity: the fluid density must be >= 0");
   EXPECT_EQ(err("gravity 1000 0 0"), "keyword 'gravity' needs 4 value(s)");
   EXPECT_EQ(err("drained top nan"), "keyword 'drained' expects a number, got 'nan'");
+  EXPECT_EQ(err("mode fast"), "mode 'fast' unknown (coupled, undrained or drained)");
+  EXPECT_EQ(err("mode drained wall top"), "mode drained needs a drained boundary (keyword drained or drained_wall)");
   EXPECT_NE(err("gradient symmetric").find("was removed"), std::string::npos);
   // Biot: alpha < 1 needs finite grains (alpha = 1 - K_d/K_s); Kd and biot together are checked
   EXPECT_EQ(err("biot 0.7"), "biot < 1 needs a finite grain modulus Ks (alpha = 1 - Kd/Ks; with Ks inf, alpha = 1)");

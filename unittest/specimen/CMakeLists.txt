@@ -96,7 +96,28 @@ endforeach()
 poresp_deck_test(NAME rig_triax_drained DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
                  VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 fluid=${EX}/triaxial/drained.inc p0=5e6
                  CHECK_ARGS effective 1e7 5e6 ${CASES}/rig_triax_5e6 0.05 TIMEOUT 600)
-set_tests_properties(rig_triax_drained PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_triax" DEPENDS rig_triax_5e6)
+set_tests_properties(rig_triax_drained PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_triax" DEPENDS rig_triax_5e6
+                     FIXTURES_SETUP rig_triax_drained)
+# Limit modes against coupled, in their limits (saturated-rock issue, model selection): mode
+# drained on the drained run above (run = 1e3-1e4 t_d, Pi 8e-7), mode undrained on a
+# loading at k = 1e-19 (run = 4e-5 t_d, Pi 33) to q = 3.3 MPa: q, mean p and the peak within
+# 2% of coupled, the coupled runs WARN that the limit mode would do, the limit runs do not
+# WARN that they misfit. Measured: 1e-5 (drained), 3e-3 (undrained).
+poresp_deck_test(NAME rig_mode_drained DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
+                 VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 fluid=${EX}/triaxial/drained.inc p0=5e6
+                      mode=drained
+                 CHECK_ARGS limit ${CASES}/rig_triax_drained 0.02 drained TIMEOUT 600)
+set_tests_properties(rig_mode_drained PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_triax_drained")
+poresp_deck_test(NAME rig_undrained_coupled DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
+                 VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 fluid=${EX}/triaxial/rate.inc p0=5e6
+                      perm=1e-19 nsteps=30000
+                 CHECK_ARGS triax 1e7 TIMEOUT 300)
+set_tests_properties(rig_undrained_coupled PROPERTIES FIXTURES_REQUIRED rig_prism FIXTURES_SETUP rig_undrained_coupled)
+poresp_deck_test(NAME rig_mode_undrained DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
+                 VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 fluid=${EX}/triaxial/rate.inc p0=5e6
+                      perm=1e-19 nsteps=30000 mode=undrained
+                 CHECK_ARGS limit ${CASES}/rig_undrained_coupled 0.02 undrained TIMEOUT 300)
+set_tests_properties(rig_mode_undrained PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_undrained_coupled")
 # sealed and undrained (rate.inc at k = 1e-19: the water cannot move within the run) in
 # the servo walls at total sigma3 = p0 = 5 MPa, at rest: walls within 1%, mean pore
 # pressure within 2% (the servo counts the water's stiffness, alpha^2/S_s = 15 GPa; without

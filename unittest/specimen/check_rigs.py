@@ -31,6 +31,11 @@
                            2% of its value (0.5% over the second half), no bond breaks. The
                            servo counts the water's stiffness; without it the walls and the
                            pressure ring at +-50%.
+  limit REF_DIR TOL KIND : this run in mode KIND (undrained or drained) against the coupled run
+                           in REF_DIR, in the limit KIND models: q and the mean pore pressure
+                           at every common thermo step of stage 2 up to the coupled run's peak
+                           within TOL of its largest q, the peak q within TOL; the coupled run's log WARNs that mode KIND would
+                           do, and this run's log has no warning that the mode misfits.
 """
 import os
 import sys
@@ -160,6 +165,31 @@ elif mode == "sealed":
     assert e3 <= 0.01, "the side walls did not hold sigma3 within 1%"
     assert ep <= 0.02 and ep2 <= 0.005, "the mean pore pressure drifted or rang"
     assert nb[-1] == nb[0], "bonds broke in a sample at rest"
+elif mode == "limit":
+    ref, tol, kind = sys.argv[2], float(sys.argv[3]), sys.argv[4]
+    a, b = rigs.thermo("log.lammps"), rigs.thermo(os.path.join(ref, "log.lammps"))
+    ka, kb = a["stage"] == 2, b["stage"] == 2
+    # up to the coupled run's peak: after it the fracture pattern (chaotic) decides
+    kb &= b["Step"] <= b["Step"][kb][np.argmax((b["s1"] - b["s3"])[kb])]
+    steps, ia, ib = np.intersect1d(a["Step"][ka], b["Step"][kb], return_indices=True)
+    q = lambda t, m, i: (t["s1"] - t["s3"])[m][i]
+    p = lambda t, m, i: t["pp[1]"][m][i]
+    qa, qb, pa, pb = q(a, ka, ia), q(b, kb, ib), p(a, ka, ia), p(b, kb, ib)
+    qs = np.max(np.abs(qb))
+    eq = np.max(np.abs(qa - qb)) / qs
+    ep = np.max(np.abs(pa - pb)) / qs  # the pressure's error on the stress scale it acts on
+    print(f"mode {kind} vs coupled over {len(steps)} common steps to the peak: q within {eq:.2e} and p within "
+          f"{ep:.2e} of max|q| {qs:.4g} Pa (largest |p - p0| {np.max(np.abs(pb - pb[0])):.4g} Pa); "
+          f"peak q {np.max(q(a, ka, slice(None))):.6g} vs {np.max(q(b, kb, slice(None))):.6g} Pa")
+    assert len(steps) >= 20, "too few common thermo rows"
+    assert eq <= tol, f"q of mode {kind} off the coupled run by more than {tol}"
+    assert ep <= tol, f"pore pressure of mode {kind} off the coupled run by more than {tol}"
+    pk = lambda t, m: np.max((t["s1"] - t["s3"])[m])
+    assert abs(pk(a, ka) / pk(b, kb) - 1) <= tol, "peak q off the coupled run"
+    wref = open(os.path.join(ref, "log.lammps"), errors="replace").read()
+    assert f"mode {kind} gives the same" in wref, f"the coupled run did not recommend mode {kind}"
+    assert "WARNING: Fix sp/porepressure: mode" not in open("log.lammps", errors="replace").read(), \
+        "the limit mode warned that it misfits the scene"
 else:
     raise SystemExit(f"unknown mode {mode}")
 print("OK")

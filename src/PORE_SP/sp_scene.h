@@ -1,0 +1,141 @@
+// sp_scene.h - the numbers that decide which model a scene needs, host-independent.
+//
+// After each run the fix logs the drainage length L it found (sp_update.h:
+// drainage_length), the diffusion (consolidation) time t_d = L^2 (S_s + alpha^2/M)/kappa
+// with the skeleton's modulus M (K_d if given, else from the walls; without either t_d is
+// the rigid-skeleton lower bound L^2 S_s/kappa), the loading number
+// Pi = erate t_d (erate from the walls' travel; PHYSICS.md section 7), the run time in
+// units of t_d, Skempton's B and the undrained stiffening K_u/K_d (when K_d is given),
+// and warns when the scene sits far inside a limit that a cheaper mode models, or
+// outside the limit the chosen mode assumes.
+#ifndef PORESP_SP_SCENE_H
+#define PORESP_SP_SCENE_H
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "sp_poro.h"
+#include "sp_update.h"
+
+namespace PoreSP {
+
+// A wall of the fix at one instant: its axis, position and the stress its contacts carry
+// (the effective stress there; compression positive) [Pa].
+struct WallSample {
+  int axis;
+  double pos, stress;
+};
+
+// From two snapshots of the fix's walls (same walls, same order) over a time t: the
+// largest axial strain rate of the sample (for each axis with walls on both sides, the
+// change of their separation over the first one and t; 0 when no pair moved), and the
+// skeleton's tangent modulus along the most strained axis, -d(sigma')/d(eps) of the
+// pair's mean contact stress (NaN where it cannot be told: no pair, no strain, or the
+// contacts unloaded while the sample shortened).
+inline void wall_scene(const std::vector<WallSample> &w0, const std::vector<WallSample> &w1, double t, double *erate,
+                       double *M)
+{
+  *erate = 0.0;
+  *M = NAN;
+  if (!(t > 0.0) || w0.size() != w1.size()) return;
+  double emax = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    int lo = -1, hi = -1;
+    for (size_t k = 0; k < w0.size(); ++k) {
+      if (w0[k].axis != a) continue;
+      if (lo < 0 || w0[k].pos < w0[lo].pos) lo = static_cast<int>(k);
+      if (hi < 0 || w0[k].pos > w0[hi].pos) hi = static_cast<int>(k);
+    }
+    if (lo < 0 || lo == hi) continue;
+    const double s0 = w0[hi].pos - w0[lo].pos, s1 = w1[hi].pos - w1[lo].pos;
+    if (!(s0 > 0.0)) continue;
+    const double eps = (s1 - s0) / s0;  // extension positive
+    *erate = std::max(*erate, std::fabs(eps) / t);
+    if (std::fabs(eps) > emax && std::fabs(eps) > 1e-9) {
+      emax = std::fabs(eps);
+      const double ds = 0.5 * (w1[hi].stress - w0[hi].stress + w1[lo].stress - w0[lo].stress);
+      *M = (-ds / eps > 0.0) ? -ds / eps : NAN;
+    }
+  }
+}
+
+struct Scene {
+  double L = 0.0;          // drainage length [m]
+  bool sealed = false;     // no drained boundary (L: half the body's extent)
+  double erate = 0.0;      // loading strain rate [1/s] (0: no wall pair moved)
+  double M = NAN;          // skeleton modulus from the walls [Pa] (NaN: unknown; Kd if given)
+  double t_run = 0.0;      // simulated time of the run [s]
+  double diffusion_share = 0.0;  // share of the fix's time spent in the diffusion sub-cycles
+};
+
+struct SceneReport {
+  double Ss = 0, kappa = 0, td = 0, Pi = 0, B = NAN, stiffening = NAN;
+  std::string line;     // for the log
+  std::string warning;  // empty, or a WARNING text
+};
+
+inline SceneReport scene_report(const Params &P, const Scene &s)
+{
+  SceneReport r;
+  r.Ss = P.storage(P.n0);
+  r.kappa = P.mobility(P.n0);
+  // the skeleton's compliance stores fluid as the pores shrink: with water and a soft
+  // skeleton it, not S_s, sets the consolidation time (Terzaghi: c_v = kappa M)
+  const double M = std::isfinite(P.Kd) ? P.Kd : s.M;
+  const double store = r.Ss + (std::isfinite(M) && M > 0.0 ? P.alpha * P.alpha / M : 0.0);
+  r.td = (r.kappa > 0.0) ? s.L * s.L * store / r.kappa : INFINITY;
+  r.Pi = s.erate * r.td;
+  const double trel = (r.td > 0.0) ? s.t_run / r.td : INFINITY;  // run time / t_d
+  char b[160] = "B and K_u/K_d need Kd";
+  if (std::isfinite(P.Kd)) {
+    r.B = skempton_B(P.Kd, P.Kf, P.Ks, P.n0);
+    r.stiffening = 1.0 + P.alpha * P.alpha / (r.Ss * P.Kd);
+    snprintf(b, sizeof(b), "Skempton B = %.3g, undrained stiffening K_u/K_d = %.3g", r.B, r.stiffening);
+  }
+  const char *mode = P.mode == MODE_COUPLED ? "coupled" : P.mode == MODE_UNDRAINED ? "undrained" : "drained";
+  char pi[96];
+  if (s.erate > 0.0) snprintf(pi, sizeof(pi), "Pi = erate t_d = %.3g (erate %.3g 1/s from the walls)", r.Pi, s.erate);
+  else snprintf(pi, sizeof(pi), "Pi: no wall pair moved");
+  char mod[96];
+  if (std::isfinite(P.Kd)) snprintf(mod, sizeof(mod), "M = Kd = %.3g Pa", P.Kd);
+  else if (std::isfinite(s.M)) snprintf(mod, sizeof(mod), "skeleton modulus M = %.3g Pa from the walls", s.M);
+  else snprintf(mod, sizeof(mod), "skeleton modulus unknown (give Kd): t_d is a lower bound");
+  char msg[768];
+  snprintf(msg, sizeof(msg),
+           "Fix sp/porepressure: scene (mode %s): drainage length L = %.4g m (%s), diffusion time t_d = L^2 (S_s + "
+           "alpha^2/M)/kappa = %.4g s (%s), run = %.3g t_d, %s; %s; diffusion %.0f%% of the fix's time",
+           mode, s.L, s.sealed ? "sealed: half the body's extent" : "to the nearest drained boundary", r.td, mod, trel,
+           pi, b, 100.0 * s.diffusion_share);
+  r.line = msg;
+  // limits: undrained when the run is far shorter than t_d (nothing drains), drained when
+  // it is far longer and the loading slow (the pressure follows the boundary at once)
+  const bool undrained = trel < 0.01;
+  const bool drained = !s.sealed && std::isfinite(M) && trel > 100.0 && r.Pi < 0.01;
+  if (P.mode == MODE_COUPLED && (undrained || drained)) {
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: the scene is %s (run = %.3g t_d%s%s): mode %s gives the same without the diffusion "
+             "sub-cycles, %.0f%% of this fix's time",
+             undrained ? "undrained" : "drained", trel, drained ? ", " : "", drained ? pi : "",
+             undrained ? "undrained" : "drained", 100.0 * s.diffusion_share);
+    r.warning = msg;
+  } else if (P.mode == MODE_UNDRAINED && trel > 0.1) {
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: mode undrained, but the run lasts %.3g t_d: the fluid %s meanwhile; use mode coupled",
+             trel, s.sealed ? "evens out pressures inside the body" : "drains");
+    r.warning = msg;
+  } else if (P.mode == MODE_DRAINED && (trel < 10.0 || r.Pi > 0.1)) {
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: mode drained, but the run lasts only %.3g t_d (%s): the pore pressure lags the "
+             "boundary; use mode coupled",
+             trel, pi);
+    r.warning = msg;
+  }
+  return r;
+}
+
+}  // namespace PoreSP
+
+#endif
