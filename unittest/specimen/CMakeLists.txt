@@ -127,6 +127,21 @@ poresp_deck_test(NAME rig_sealed_servo DECK ${EX}/triaxial/triaxial.in NP 1 CHEC
                       fluid=${EX}/triaxial/rate.inc perm=1e-19 every=1 erate=0 nconf=200 nsteps=1000 nthermo=100
                  CHECK_ARGS sealed 5e6 5e6 TIMEOUT 120)
 set_tests_properties(rig_sealed_servo PROPERTIES FIXTURES_REQUIRED rig_prism)
+# Time scaling (PHYSICS 7; saturated-rock issue, item 6): the jacketed rig at Pi = 1.8 between
+# the limits, loaded at erate 2 with k 1e-17 and at erate 1 with k 5e-18 (the same Pi): q and
+# mean p against axial strain agree within 5% of q (measured 1.4%, 0.7%); the control at
+# erate 1 with k 1e-17 (Pi 0.9) must differ by more (measured 15% in q).
+set(PI_VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 fluid=${EX}/triaxial/rate.inc p0=5e6)
+poresp_deck_test(NAME rig_pi_ref DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
+                 VARS ${PI_VARS} perm=1e-17 erate=2 nsteps=30000 CHECK_ARGS triax 1e7 TIMEOUT 300)
+set_tests_properties(rig_pi_ref PROPERTIES FIXTURES_REQUIRED rig_prism FIXTURES_SETUP rig_pi_ref)
+poresp_deck_test(NAME rig_pi_same DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
+                 VARS ${PI_VARS} perm=5e-18 erate=1 nsteps=60000
+                 CHECK_ARGS scaling ${CASES}/rig_pi_ref 0.05 TIMEOUT 300)
+poresp_deck_test(NAME rig_pi_other DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
+                 VARS ${PI_VARS} perm=1e-17 erate=1 nsteps=60000
+                 CHECK_ARGS scaling ${CASES}/rig_pi_ref 0.05 differ TIMEOUT 300)
+set_tests_properties(rig_pi_same rig_pi_other PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_pi_ref")
 add_test(NAME rig_envelope
          COMMAND ${PORESP_PYTHON} ${EX}/triaxial/envelope.py
                  --triax ${CASES}/rig_triax_2e6 ${CASES}/rig_triax_5e6 ${CASES}/rig_triax_1e7

@@ -36,6 +36,12 @@
                            at every common thermo step of stage 2 up to the coupled run's peak
                            within TOL of its largest q, the peak q within TOL; the coupled run's log WARNs that mode KIND would
                            do, and this run's log has no warning that the mode misfits.
+  scaling REF_DIR TOL [differ] : time scaling (PHYSICS 7): this run and the one in REF_DIR
+                           at the same Pi = erate L^2 S_s/kappa (rate and mobility scaled
+                           together) give the same q and mean pore pressure against axial
+                           strain in stage 2: within TOL of the reference's largest q over
+                           their common strain range; with 'differ' (a control at another Pi)
+                           they must differ by more than TOL.
 """
 import os
 import sys
@@ -190,6 +196,30 @@ elif mode == "limit":
     assert f"mode {kind} gives the same" in wref, f"the coupled run did not recommend mode {kind}"
     assert "WARNING: Fix sp/porepressure: mode" not in open("log.lammps", errors="replace").read(), \
         "the limit mode warned that it misfits the scene"
+elif mode == "scaling":
+    ref, tol = sys.argv[2], float(sys.argv[3])
+    differ = len(sys.argv) > 4 and sys.argv[4] == "differ"
+
+    def curve(path):
+        t = rigs.thermo(path)
+        k = t["stage"] == 2
+        ea = 1.0 - t["hgt"][k] / t["hgt"][k][0]
+        return ea, (t["s1"] - t["s3"])[k], t["pp[1]"][k]
+
+    ea, qa, pa = curve("log.lammps")
+    eb, qb, pb = curve(os.path.join(ref, "log.lammps"))
+    hi = min(ea.max(), eb.max())
+    g = eb[(eb > 0.05 * hi) & (eb <= hi)]
+    assert len(g) >= 20 and np.all(np.diff(ea) >= 0), "too few rows or a non-monotonic axial strain"
+    qs = np.max(np.abs(qb))
+    eq = np.max(np.abs(np.interp(g, ea, qa) - np.interp(g, eb, qb))) / qs
+    ep = np.max(np.abs(np.interp(g, ea, pa) - np.interp(g, eb, pb))) / qs
+    print(f"same-Pi curves over axial strain {g[0]:.3g}-{g[-1]:.3g}: q within {eq:.3e}, p within {ep:.3e} "
+          f"of max q {qs:.4g} Pa (tolerance {tol}{', must differ' if differ else ''})")
+    if differ:
+        assert max(eq, ep) > tol, "a run at another Pi gives the same curve: the check cannot tell"
+    else:
+        assert eq <= tol and ep <= tol, f"curves at the same Pi differ by more than {tol}"
 else:
     raise SystemExit(f"unknown mode {mode}")
 print("OK")
