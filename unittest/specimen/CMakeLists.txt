@@ -141,7 +141,20 @@ poresp_deck_test(NAME rig_pi_same DECK ${EX}/triaxial/triaxial.in NP 1 CHECK che
 poresp_deck_test(NAME rig_pi_other DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
                  VARS ${PI_VARS} perm=1e-17 erate=1 nsteps=60000
                  CHECK_ARGS scaling ${CASES}/rig_pi_ref 0.05 differ TIMEOUT 300)
+# Size (Brace & Martin: the critical rate moves with kappa/L^2): the rig prism scaled x10
+# (tools/scale_specimen.py: L 50 mm, the same grains), loaded at erate 0.2 with k 1e-16, the
+# same Pi: the same curves within 5% (measured 1e-8: the discrete equations are similar).
+add_test(NAME rig_prism_x10
+         COMMAND ${PORESP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/scale_specimen.py ${RP}/prism.data
+                 ${CASES}/rig_prism_x10/prism10.data 10)
+file(MAKE_DIRECTORY ${CASES}/rig_prism_x10)
+set_tests_properties(rig_prism_x10 PROPERTIES FIXTURES_REQUIRED rig_prism FIXTURES_SETUP rig_prism_x10)
+poresp_deck_test(NAME rig_pi_size DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
+                 VARS data=${CASES}/rig_prism_x10/prism10.data spec=${CASES}/rig_prism_x10/prism10_spec.in
+                      sig3=1e7 fluid=${EX}/triaxial/rate.inc p0=5e6 perm=1e-16 erate=0.2 nsteps=30000
+                 CHECK_ARGS scaling ${CASES}/rig_pi_ref 0.05 TIMEOUT 300)
 set_tests_properties(rig_pi_same rig_pi_other PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_pi_ref")
+set_tests_properties(rig_pi_size PROPERTIES FIXTURES_REQUIRED "rig_prism_x10;rig_pi_ref")
 add_test(NAME rig_envelope
          COMMAND ${PORESP_PYTHON} ${EX}/triaxial/envelope.py
                  --triax ${CASES}/rig_triax_2e6 ${CASES}/rig_triax_5e6 ${CASES}/rig_triax_1e7
