@@ -772,31 +772,42 @@ void Update::traction_normalisation(const Frame &f, Comm &c, bool scale)
 // strains the grains within about h of it by dx/h); zero on a drained wall.
 void Update::wall_pressures(const Frame &f, double *const *rows, Comm &c)
 {
+  // per wall: sum Omega^ u, sum Omega^, sum Omega^ alpha^2/S_s, sum Omega^ u extrapolated
+  // to the plane with the corrected gradient
   const size_t nw = f.walls.size();
-  std::vector<double> q(3 * nw, 0.0);
+  std::vector<double> q(4 * nw, 0.0);
   for (size_t k = 0; k < nw; ++k) {
     const Plane &w = f.walls[k];
     for (int i = 0; i < nlocal; ++i) {
       if (!f.active[i]) continue;
       if (std::fabs(f.x[3 * i + w.axis] - w.pos) > 2.0 * f.radius[i]) continue;
-      q[3 * k] += omh[i] * u[i];
-      q[3 * k + 1] += omh[i];
-      q[3 * k + 2] += omh[i] * P_.alpha * P_.alpha / P_.storage(rows[i][COL_N]);
+      const double ga = (omh[i] > 0.0) ? -fint[3 * i + w.axis] / omh[i] : 0.0;  // du/dx_axis
+      q[4 * k] += omh[i] * u[i];
+      q[4 * k + 1] += omh[i];
+      q[4 * k + 2] += omh[i] * P_.alpha * P_.alpha / P_.storage(rows[i][COL_N]);
+      q[4 * k + 3] += omh[i] * (u[i] + ga * (w.pos - f.x[3 * i + w.axis]));
     }
   }
-  if (nw) c.sum(q.data(), static_cast<int>(3 * nw));
+  if (nw) c.sum(q.data(), static_cast<int>(4 * nw));
   wall_p_.assign(nw, P_.p_ref);
   wall_k_.assign(nw, 0.0);
   for (size_t k = 0; k < nw; ++k)
-    if (q[3 * k + 1] > 0.0) {
-      wall_p_[k] = q[3 * k] / q[3 * k + 1];
-      wall_k_[k] = q[3 * k + 2] / q[3 * k + 1] / P_.h;
+    if (q[4 * k + 1] > 0.0) {
+      wall_p_[k] = q[4 * k] / q[4 * k + 1];
+      wall_k_[k] = q[4 * k + 2] / q[4 * k + 1] / P_.h;
     }
   if (P_.mode == MODE_DRAINED) wall_k_.assign(nw, 0.0);  // the water flows away: no stiffness
+  // A drained wall takes the pressure its grains' field extrapolates to at its plane: its
+  // value where the kernel resolves the drop to it (a linear field through the wall), the
+  // grains' own pressure where it does not (an undrained sample, k 1e-19 on the rig: with
+  // the value the platen missed (p - p0) A, q 2.0 instead of 8.1 MPa at strain 1e-3). The
+  // unresolved drop is a seepage force onto the platen in reality; carried by the wall
+  // here, the same total (applied to the first grain layer instead it is unstable: its
+  // own compaction against the wall raises its pressure, which pushes it further).
   for (const DrainedPlane &d : f.drained_walls)
     for (size_t k = 0; k < nw; ++k)
       if (f.walls[k].axis == d.axis && f.walls[k].pos == d.pos) {
-        wall_p_[k] = d.value;
+        wall_p_[k] = q[4 * k + 1] > 0.0 ? q[4 * k + 3] / q[4 * k + 1] : d.value;
         wall_k_[k] = 0.0;
       }
 }

@@ -215,8 +215,8 @@ class Update {
   double last_rel() const { return frozen_.last_rel(); }
   double surface_scale() const;
   // Pore pressure on each wall of Frame::walls at the last update: the mean over the
-  // grains touching it (a drained wall's own value), less rho_f g.x with gravity. The
-  // wall adds (p - p_ref) A.
+  // grains touching it (a drained wall: their field extrapolated to its plane, its value
+  // where the field is resolved), less rho_f g.x with gravity. The wall adds (p - p_ref) A.
   const std::vector<double> &wall_pressure() const { return wall_p_; }
   // The undrained fluid stiffness of each wall per area [Pa/m] (0 on a drained wall): a
   // stress servo counts it with its contacts' stiffness, or the fluid's delayed push

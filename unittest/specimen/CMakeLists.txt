@@ -107,7 +107,14 @@ poresp_deck_test(NAME rig_mode_drained DECK ${EX}/triaxial/triaxial.in NP 1 CHEC
                  VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 fluid=${EX}/triaxial/drained.inc p0=5e6
                       mode=drained
                  CHECK_ARGS limit ${CASES}/rig_triax_drained 0.02 drained TIMEOUT 600)
-set_tests_properties(rig_mode_drained PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_triax_drained")
+set_tests_properties(rig_mode_drained PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_triax_drained"
+                     FIXTURES_SETUP rig_mode_drained)
+# the saturated rig on 2 ranks: the same peak q within 1% (saturated-rock issue)
+poresp_deck_test(NAME rig_mode_drained_np2 DECK ${EX}/triaxial/triaxial.in NP 2 CHECK check_rigs.py
+                 VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 fluid=${EX}/triaxial/drained.inc p0=5e6
+                      mode=drained
+                 CHECK_ARGS peak ${CASES}/rig_mode_drained 0.01 TIMEOUT 600)
+set_tests_properties(rig_mode_drained_np2 PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_mode_drained" PROCESSORS 2)
 poresp_deck_test(NAME rig_undrained_coupled DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
                  VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 fluid=${EX}/triaxial/rate.inc p0=5e6
                       perm=1e-19 nsteps=30000
@@ -127,22 +134,23 @@ poresp_deck_test(NAME rig_sealed_servo DECK ${EX}/triaxial/triaxial.in NP 1 CHEC
                       fluid=${EX}/triaxial/rate.inc perm=1e-19 every=1 erate=0 nconf=200 nsteps=1000 nthermo=100
                  CHECK_ARGS sealed 5e6 5e6 TIMEOUT 120)
 set_tests_properties(rig_sealed_servo PROPERTIES FIXTURES_REQUIRED rig_prism)
-# Time scaling (PHYSICS 7; saturated-rock issue, item 6): the jacketed rig at Pi = 1.8 between
-# the limits, loaded at erate 2 with k 1e-17 and at erate 1 with k 5e-18 (the same Pi): q and
-# mean p against axial strain agree within 5% of q (measured 1.4%, 0.7%); the control at
-# erate 1 with k 1e-17 (Pi 0.9) must differ by more (measured 15% in q).
+# Time scaling (PHYSICS 7; saturated-rock issue, item 6): the jacketed rig in the middle of its
+# drained-undrained transition (nominal Pi = erate L^2 S_s mu/k = 1e-3, bench/brace_martin),
+# loaded at erate 2 with k 2.5e-15 and at erate 1 with k 1.25e-15 (the same Pi): q and mean p
+# against axial strain agree within 5% of q; the control at erate 1 with k 1e-14 (Pi 8x
+# lower) must differ by more.
 set(PI_VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 fluid=${EX}/triaxial/rate.inc p0=5e6)
 poresp_deck_test(NAME rig_pi_ref DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
-                 VARS ${PI_VARS} perm=1e-17 erate=2 nsteps=30000 CHECK_ARGS triax 1e7 TIMEOUT 300)
+                 VARS ${PI_VARS} perm=2.5e-15 erate=2 nsteps=30000 CHECK_ARGS triax 1e7 TIMEOUT 300)
 set_tests_properties(rig_pi_ref PROPERTIES FIXTURES_REQUIRED rig_prism FIXTURES_SETUP rig_pi_ref)
 poresp_deck_test(NAME rig_pi_same DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
-                 VARS ${PI_VARS} perm=5e-18 erate=1 nsteps=60000
+                 VARS ${PI_VARS} perm=1.25e-15 erate=1 nsteps=60000
                  CHECK_ARGS scaling ${CASES}/rig_pi_ref 0.05 TIMEOUT 300)
 poresp_deck_test(NAME rig_pi_other DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
-                 VARS ${PI_VARS} perm=1e-17 erate=1 nsteps=60000
+                 VARS ${PI_VARS} perm=1e-14 erate=1 nsteps=60000
                  CHECK_ARGS scaling ${CASES}/rig_pi_ref 0.05 differ TIMEOUT 300)
 # Size (Brace & Martin: the critical rate moves with kappa/L^2): the rig prism scaled x10
-# (tools/scale_specimen.py: L 50 mm, the same grains), loaded at erate 0.2 with k 1e-16, the
+# (tools/scale_specimen.py: L 50 mm, the same grains), loaded at erate 0.2 with k 2.5e-14, the
 # same Pi: the same curves within 5% (measured 1e-8: the discrete equations are similar).
 add_test(NAME rig_prism_x10
          COMMAND ${PORESP_PYTHON} ${PROJECT_SOURCE_DIR}/tools/scale_specimen.py ${RP}/prism.data
@@ -151,10 +159,24 @@ file(MAKE_DIRECTORY ${CASES}/rig_prism_x10)
 set_tests_properties(rig_prism_x10 PROPERTIES FIXTURES_REQUIRED rig_prism FIXTURES_SETUP rig_prism_x10)
 poresp_deck_test(NAME rig_pi_size DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
                  VARS data=${CASES}/rig_prism_x10/prism10.data spec=${CASES}/rig_prism_x10/prism10_spec.in
-                      sig3=1e7 fluid=${EX}/triaxial/rate.inc p0=5e6 perm=1e-16 erate=0.2 nsteps=30000
+                      sig3=1e7 fluid=${EX}/triaxial/rate.inc p0=5e6 perm=2.5e-14 erate=0.2 nsteps=30000
                  CHECK_ARGS scaling ${CASES}/rig_pi_ref 0.05 TIMEOUT 300)
 set_tests_properties(rig_pi_same rig_pi_other PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_pi_ref")
 set_tests_properties(rig_pi_size PROPERTIES FIXTURES_REQUIRED "rig_prism_x10;rig_pi_ref")
+# Dilatancy hardening (saturated-rock issue, item 2, the limit of a sealed sample): a rig
+# prism with soft bond shear (kratio 50, mu 1.0; it dilates before its peak when dry) at
+# sigma3' = 2 MPa (sigma3 7 MPa, p0 5 MPa). Drained (drained.inc, mode drained) and sealed
+# (sealed.inc, k 1e-12: undrained as a whole, even inside): the sealed peak above the
+# drained by more than 20% (measured 13.9 -> 21.0 MPa, +51%), its mean p at the peak below
+# p0 - 1 MPa (measured 0.70 MPa), no grain below p_cav.
+set(DIL_VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=7e6 p0=5e6 kratio=50 mu=1.0 emax=0.03)
+poresp_deck_test(NAME rig_dilatancy_drained DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
+                 VARS ${DIL_VARS} fluid=${EX}/triaxial/drained.inc mode=drained CHECK_ARGS triax 7e6 TIMEOUT 600)
+set_tests_properties(rig_dilatancy_drained PROPERTIES FIXTURES_REQUIRED rig_prism FIXTURES_SETUP rig_dilatancy)
+poresp_deck_test(NAME rig_dilatancy_sealed DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
+                 VARS ${DIL_VARS} fluid=${EX}/triaxial/sealed.inc
+                 CHECK_ARGS dilatancy 5e6 -9.8e4 ${CASES}/rig_dilatancy_drained 0.2 TIMEOUT 900)
+set_tests_properties(rig_dilatancy_sealed PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_dilatancy")
 add_test(NAME rig_envelope
          COMMAND ${PORESP_PYTHON} ${EX}/triaxial/envelope.py
                  --triax ${CASES}/rig_triax_2e6 ${CASES}/rig_triax_5e6 ${CASES}/rig_triax_1e7

@@ -36,6 +36,13 @@
                            at every common thermo step of stage 2 up to the coupled run's peak
                            within TOL of its largest q, the peak q within TOL; the coupled run's log WARNs that mode KIND would
                            do, and this run's log has no warning that the mode misfits.
+  dilatancy P0 PCAV REF_DIR GAIN : dilatancy hardening (saturated-rock issue, item 2): this sealed
+                           (undrained) run's peak q exceeds the drained run's in REF_DIR by more
+                           than GAIN (relative), its mean pore pressure at the peak has fallen
+                           below P0 - 1 MPa (the dilating sample sucked it down) and stays at or
+                           above the cavitation pressure PCAV; both ended at a post-peak drop.
+  peak REF_DIR TOL        : a triaxial run (another rank count) has the peak q of the one in
+                           REF_DIR within TOL (relative), both ended at a post-peak drop.
   scaling REF_DIR TOL [differ] : time scaling (PHYSICS 7): this run and the one in REF_DIR
                            at the same Pi = erate L^2 S_s/kappa (rate and mobility scaled
                            together) give the same q and mean pore pressure against axial
@@ -196,6 +203,31 @@ elif mode == "limit":
     assert f"mode {kind} gives the same" in wref, f"the coupled run did not recommend mode {kind}"
     assert "WARNING: Fix sp/porepressure: mode" not in open("log.lammps", errors="replace").read(), \
         "the limit mode warned that it misfits the scene"
+elif mode == "dilatancy":
+    from plot_triaxial import analyse
+    p0, pcav, ref, gain = float(sys.argv[2]), float(sys.argv[3]), sys.argv[4], float(sys.argv[5])
+    _, _, _, _, a = analyse("log.lammps")
+    _, _, _, _, b = analyse(os.path.join(ref, "log.lammps"))
+    t = rigs.thermo("log.lammps")
+    m = t["stage"] == 2
+    k = int(np.argmax((t["s1"] - t["s3"])[m]))
+    pk, pmin = t["pp[1]"][m][k], t["pp[2]"][m].min()
+    print(f"sealed peak q {a['peak']:.6g} Pa, drained {b['peak']:.6g} Pa ({a['peak'] / b['peak'] - 1:+.3f}, "
+          f"needed > {gain:g}); mean p at the peak {pk:.6g} Pa (p0 {p0:g}), lowest grain p {pmin:.6g} Pa "
+          f"(p_cav {pcav:g})")
+    assert a["drop"] and b["drop"], "a run did not reach its post-peak drop"
+    assert a["peak"] > (1.0 + gain) * b["peak"], "no dilatancy hardening: the sealed peak is not above the drained"
+    assert pk < p0 - 1e6, "the pore pressure did not fall at the peak"
+    assert pmin >= pcav - 1.0, "a grain's pressure went below the cavitation pressure"
+elif mode == "peak":
+    from plot_triaxial import analyse
+    ref, tol = sys.argv[2], float(sys.argv[3])
+    _, _, _, _, a = analyse("log.lammps")
+    _, _, _, _, b = analyse(os.path.join(ref, "log.lammps"))
+    print(f"peak q {a['peak']:.6g} Pa, reference {b['peak']:.6g} Pa ({a['peak'] / b['peak'] - 1:+.2e}, "
+          f"allowed {tol:g}); both at a drop: {a['drop']}, {b['drop']}")
+    assert a["drop"] and b["drop"], "a run did not reach its post-peak drop"
+    assert abs(a["peak"] / b["peak"] - 1) <= tol, f"peak q differs by more than {tol}"
 elif mode == "scaling":
     ref, tol = sys.argv[2], float(sys.argv[3])
     differ = len(sys.argv) > 4 and sys.argv[4] == "differ"
