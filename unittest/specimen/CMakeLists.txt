@@ -177,6 +177,13 @@ poresp_deck_test(NAME rig_dilatancy_sealed DECK ${EX}/triaxial/triaxial.in NP 1 
                  VARS ${DIL_VARS} fluid=${EX}/triaxial/sealed.inc
                  CHECK_ARGS dilatancy 5e6 -9.8e4 ${CASES}/rig_dilatancy_drained 0.2 TIMEOUT 900)
 set_tests_properties(rig_dilatancy_sealed PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_dilatancy")
+# Compaction weakening (item 3): the default rig prism, which compacts up to its peak, sealed
+# at sigma3 10 MPa, p0 5 MPa: the peak below the drained one (rig_mode_drained) by more than
+# 20% (measured 37.9 -> 25.8 MPa, -32%), the mean p at the peak above p0 + 1 MPa (9.4 MPa).
+poresp_deck_test(NAME rig_compaction_sealed DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
+                 VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 p0=5e6 fluid=${EX}/triaxial/sealed.inc
+                 CHECK_ARGS compaction 5e6 ${CASES}/rig_mode_drained 0.2 TIMEOUT 600)
+set_tests_properties(rig_compaction_sealed PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_mode_drained")
 add_test(NAME rig_envelope
          COMMAND ${PORESP_PYTHON} ${EX}/triaxial/envelope.py
                  --triax ${CASES}/rig_triax_2e6 ${CASES}/rig_triax_5e6 ${CASES}/rig_triax_1e7

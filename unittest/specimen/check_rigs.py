@@ -41,6 +41,10 @@
                            than GAIN (relative), its mean pore pressure at the peak has fallen
                            below P0 - 1 MPa (the dilating sample sucked it down) and stays at or
                            above the cavitation pressure PCAV; both ended at a post-peak drop.
+  compaction P0 REF_DIR LOSS : compaction weakening (item 3): this sealed run's peak q is below
+                           the drained run's in REF_DIR by more than LOSS (relative), with its
+                           mean pore pressure at the peak above P0 + 1 MPa (the compacting
+                           sample pressed it up); both ended at a post-peak drop.
   peak REF_DIR TOL        : a triaxial run (another rank count) has the peak q of the one in
                            REF_DIR within TOL (relative), both ended at a post-peak drop.
   scaling REF_DIR TOL [differ] : time scaling (PHYSICS 7): this run and the one in REF_DIR
@@ -219,6 +223,19 @@ elif mode == "dilatancy":
     assert a["peak"] > (1.0 + gain) * b["peak"], "no dilatancy hardening: the sealed peak is not above the drained"
     assert pk < p0 - 1e6, "the pore pressure did not fall at the peak"
     assert pmin >= pcav - 1.0, "a grain's pressure went below the cavitation pressure"
+elif mode == "compaction":
+    from plot_triaxial import analyse
+    p0, ref, loss = float(sys.argv[2]), sys.argv[3], float(sys.argv[4])
+    _, _, _, _, a = analyse("log.lammps")
+    _, _, _, _, b = analyse(os.path.join(ref, "log.lammps"))
+    t = rigs.thermo("log.lammps")
+    m = t["stage"] == 2
+    pk = t["pp[1]"][m][int(np.argmax((t["s1"] - t["s3"])[m]))]
+    print(f"sealed peak q {a['peak']:.6g} Pa, drained {b['peak']:.6g} Pa ({a['peak'] / b['peak'] - 1:+.3f}, "
+          f"needed < -{loss:g}); mean p at the peak {pk:.6g} Pa (p0 {p0:g})")
+    assert a["drop"] and b["drop"], "a run did not reach its post-peak drop"
+    assert a["peak"] < (1.0 - loss) * b["peak"], "no compaction weakening: the sealed peak is not below the drained"
+    assert pk > p0 + 1e6, "the pore pressure did not rise at the peak"
 elif mode == "peak":
     from plot_triaxial import analyse
     ref, tol = sys.argv[2], float(sys.argv[3])
