@@ -69,8 +69,7 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), h_abs_(0.0), h_over_d_(1.2), p_init_(),
       nevery_(1), h_fixed_(false), store_(NULL), last_update_(-1), host_lastcall_(-1), dt_fluid_(0.0),
       comm_data_(NULL), comm_width_(1), ff_lastcall_(-1), ff_n_(-1), t_fix_(0.0), t_run0_(0.0), nupd_run_(0),
-      nrefresh0_(0), mixed_warned_(false), drain_L_(0.0), tdiff0_(0.0), tdiff_all_(0.0), tfix_all_(0.0), scene_t_(0.0),
-      sealed_(false), scene_warned_(0), step0_(-1)
+      nrefresh0_(0), mixed_warned_(false)
 {
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Fix sp/porepressure requires an atom style with per-particle "
@@ -416,12 +415,7 @@ void FixSPPorePressure::setup(int vflag)
   PoreSPHostComm c(this);
   PoreSP::Frame f = frame();
   check(core_->prepare(f, store_, c));
-  drain_L_ = core_->drainage_length(f, c, &sealed_);
-  tdiff0_ = core_->diffusion_seconds();  // the core is new at each init
-  if (step0_ < 0) {
-    walls0_ = wall_samples();
-    step0_ = update->ntimestep;
-  }
+  scene_.start(*core_, f, c, update->ntimestep, wall_samples());
   push_wall_pressures();
   if (last_update_ < 0) last_update_ = update->ntimestep;
   ff_n_ = -1;
@@ -489,11 +483,17 @@ void FixSPPorePressure::post_run()
              core_->refreshes() - nrefresh0_, nupd_run_, P_.geometry_tol, core_->last_rel(), core_->kept_rebuilds());
     log_line(msg);
   }
-  scene_report();
+  // the scene line (sp_scene.h): Pi, t_d and the run time in t_d, B; a WARNING where a
+  // cheaper mode models the scene as well, or the chosen limit mode does not fit it
+  std::string line, warn;
+  PoreSPHostComm c(this);
+  if (scene_.finish(P_, *core_, c, update->ntimestep, update->dt, wall_samples(), t_fix_, &line, &warn)) {
+    log_line(line.c_str());
+    if (!warn.empty() && comm->me == 0) error->warning(FLERR, warn.c_str());
+  }
 }
 
-// Pi, B and the run time in diffusion times (sp_scene.h), and a WARNING where a cheaper
-// mode models the scene as well or the chosen limit mode does not fit it.
+
 // the walls' positions and contact (effective) stresses: total stress less the fluid's
 std::vector<PoreSP::WallSample> FixSPPorePressure::wall_samples()
 {
@@ -501,28 +501,6 @@ std::vector<PoreSP::WallSample> FixSPPorePressure::wall_samples()
   for (Wall &x : walls_)
     w.push_back(PoreSP::WallSample{x.fix->axis(), x.fix->position(), x.fix->compute_vector(2) - x.fix->compute_vector(5)});
   return w;
-}
-
-void FixSPPorePressure::scene_report()
-{
-  tfix_all_ += t_fix_;
-  tdiff_all_ += core_->diffusion_seconds() - tdiff0_;
-  PoreSP::Scene sc;
-  sc.L = drain_L_;
-  sc.sealed = sealed_;
-  sc.t_run = (update->ntimestep - step0_) * update->dt;
-  if (!(sc.t_run > 0.0) || sc.t_run < 2.0 * scene_t_) return;
-  scene_t_ = sc.t_run;
-  PoreSP::wall_scene(walls0_, wall_samples(), sc.t_run, &sc.erate, &sc.M);
-  double loc[2] = {tdiff_all_, tfix_all_}, glob[2];
-  MPI_Allreduce(loc, glob, 2, MPI_DOUBLE, MPI_MAX, world);
-  sc.diffusion_share = glob[1] > 0.0 ? std::min(1.0, glob[0] / glob[1]) : 0.0;
-  const PoreSP::SceneReport r = PoreSP::scene_report(P_, sc);
-  log_line(r.line.c_str());
-  const int kind = r.warning.empty() ? 0 : r.warning.find("is undrained") != std::string::npos ? 1
-                                         : r.warning.find("is drained") != std::string::npos   ? 2 : 4;
-  if (kind && !(scene_warned_ & kind) && comm->me == 0) error->warning(FLERR, r.warning.c_str());
-  scene_warned_ |= kind;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -136,6 +136,56 @@ inline SceneReport scene_report(const Params &P, const Scene &s)
   return r;
 }
 
+// What the fix keeps between runs for its scene line: the state at its first run, the
+// time spent since, and the WARNINGs given (each kind once). Decks that run in chunks get
+// a line whenever the time since the first run has doubled.
+class SceneLog {
+ public:
+  // at each run's setup, after core.prepare (the core is new at each init)
+  void start(Update &core, const Frame &f, Comm &c, long step, const std::vector<WallSample> &w)
+  {
+    L_ = core.drainage_length(f, c, &sealed_);
+    tdiff0_ = core.diffusion_seconds();
+    if (step0_ < 0) {
+      step0_ = step;
+      w0_ = w;
+    }
+  }
+  // after each run (collective): true with the line, and a warning to issue or "", when due
+  bool finish(const Params &P, const Update &core, Comm &c, long step, double dt, const std::vector<WallSample> &w,
+              double tfix_run, std::string *line, std::string *warning)
+  {
+    tfix_all_ += tfix_run;
+    tdiff_all_ += core.diffusion_seconds() - tdiff0_;
+    Scene sc;
+    sc.L = L_;
+    sc.sealed = sealed_;
+    sc.t_run = (step - step0_) * dt;
+    if (!(sc.t_run > 0.0) || sc.t_run < 2.0 * shown_t_) return false;
+    shown_t_ = sc.t_run;
+    wall_scene(w0_, w, sc.t_run, &sc.erate, &sc.M);
+    double t[2] = {tdiff_all_, tfix_all_};
+    c.max(t, 2);
+    sc.diffusion_share = t[1] > 0.0 ? std::min(1.0, t[0] / t[1]) : 0.0;
+    const SceneReport r = scene_report(P, sc);
+    *line = r.line;
+    const int kind = r.warning.empty() ? 0
+                     : r.warning.find("is undrained") != std::string::npos ? 1
+                     : r.warning.find("is drained") != std::string::npos   ? 2
+                                                                            : 4;
+    *warning = (kind && !(warned_ & kind)) ? r.warning : std::string();
+    warned_ |= kind;
+    return true;
+  }
+
+ private:
+  double L_ = 0.0, tdiff0_ = 0.0, tdiff_all_ = 0.0, tfix_all_ = 0.0, shown_t_ = 0.0;
+  bool sealed_ = false;
+  int warned_ = 0;  // 1 undrained, 2 drained, 4 a limit mode misfits
+  long step0_ = -1;
+  std::vector<WallSample> w0_;
+};
+
 }  // namespace PoreSP
 
 #endif

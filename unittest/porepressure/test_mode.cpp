@@ -248,3 +248,29 @@ TEST(Mode, SceneReport)
   s.t_run = 1e3 * td;
   EXPECT_TRUE(scene_report(P, s).warning.empty());
 }
+
+// SceneLog (what the fix keeps between runs): a line when the time since the first run has
+// doubled since the last line, each kind of WARNING once.
+TEST(Mode, SceneLogDoublesAndWarnsOnce)
+{
+  TestPack p = random_pack(400, 0.5e-3, 0.58, 25);
+  drain_bottom(p, 5e6);
+  Params P = water(p);
+  P.k0 = 1e-19;  // t_d ~ 1 s: runs of microseconds are undrained
+  Update up(P);
+  Frame f = p.frame(2.0 * P.h);
+  p.set_all(COL_P, 5e6);
+  ASSERT_EQ(up.prepare(f, p.rows.data(), p.comm).code, Status::OK);
+  SceneLog log;
+  const std::vector<WallSample> w;
+  std::string line, warn;
+  log.start(up, f, p.comm, 0, w);
+  ASSERT_TRUE(log.finish(P, up, p.comm, 100, 1e-8, w, 0.1, &line, &warn));
+  EXPECT_NE(line.find("drainage length"), std::string::npos) << line;
+  EXPECT_NE(warn.find("is undrained"), std::string::npos) << warn;
+  log.start(up, f, p.comm, 100, w);
+  EXPECT_FALSE(log.finish(P, up, p.comm, 150, 1e-8, w, 0.1, &line, &warn));  // 1.5x: no line
+  log.start(up, f, p.comm, 150, w);
+  ASSERT_TRUE(log.finish(P, up, p.comm, 200, 1e-8, w, 0.1, &line, &warn));  // 2x: a line
+  EXPECT_TRUE(warn.empty()) << warn;                                         // warned already
+}

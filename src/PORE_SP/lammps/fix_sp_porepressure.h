@@ -102,13 +102,7 @@ class FixSPPorePressure : public Fix {
   double t_fix_, t_run0_;
   long nupd_run_, nrefresh0_;
   bool mixed_warned_;
-  // the scene since the fix's first run (post_run: scene numbers, sp_scene.h); the line
-  // is logged when that time has doubled since the last one (decks run in chunks)
-  double drain_L_, tdiff0_, tdiff_all_, tfix_all_, scene_t_;
-  bool sealed_;
-  int scene_warned_;  // bit 1: undrained, 2: drained, 4: limit mode misfit
-  bigint step0_;
-  std::vector<PoreSP::WallSample> walls0_;
+  PoreSP::SceneLog scene_;  // the scene line after runs (sp_scene.h)
 
   [[noreturn]] void fail(const char *fmt, const char *a = "", const char *b = "");
   void parse(int narg, char **arg);
@@ -118,7 +112,6 @@ class FixSPPorePressure : public Fix {
   void push_wall_pressures();
   void apply_forces();
   void stability_report();
-  void scene_report();
   std::vector<PoreSP::WallSample> wall_samples();
   void warn_mixed_convention();
   void read_gravity();
