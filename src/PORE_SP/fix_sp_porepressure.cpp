@@ -369,35 +369,7 @@ void FixSPPorePressure::new_atom_pressures()
 void FixSPPorePressure::check(const PoreSP::Status &s)
 {
   if (s.code == PoreSP::Status::OK) return;
-  char msg[640];
-  // near the undrained step limit (a third of it: held forces for every > 1 lower it
-  // 2.3-2.9x, bench/stability) the step is the suspect; well below, a local collapse
-  if (s.code == PoreSP::Status::UNSTABLE && update->dt * nevery_ > dt_fluid_ / 3.0)
-    snprintf(msg, sizeof(msg),
-             "Fix sp/porepressure: unstable coupling at step " BIGINT_FORMAT ": %s; the DEM step x 'every' must "
-             "stay below the undrained stability limit %g s: use timestep <= %g with every %d",
-             update->ntimestep, s.message.c_str(), dt_fluid_, dt_fluid_ / nevery_, nevery_);
-  else if (s.code == PoreSP::Status::UNSTABLE)
-    snprintf(msg, sizeof(msg),
-             "Fix sp/porepressure: unstable coupling at step " BIGINT_FORMAT ": %s, with the DEM step x 'every' "
-             "(%g s) well below the undrained limit %g s: the skeleton collapsed locally under grain-scale pressure "
-             "differences (a sample undrained at the grain scale); a larger h_over_d or a higher permeability "
-             "(time scaling, doc/howto_saturated_rock.md) spreads them",
-             update->ntimestep, s.message.c_str(), update->dt * nevery_, dt_fluid_);
-  else if (s.code == PoreSP::Status::MODE)
-    snprintf(msg, sizeof(msg), "Fix sp/porepressure: %s (step " BIGINT_FORMAT ")", s.message.c_str(),
-             update->ntimestep);
-  else if (s.code == PoreSP::Status::SUBSTEPS)
-    snprintf(msg, sizeof(msg),
-             "Fix sp/porepressure: %s at step " BIGINT_FORMAT "; lower the permeability (or scale time, see the doc) "
-             "or use a smaller 'every'",
-             s.message.c_str(), update->ntimestep);
-  else
-    snprintf(msg, sizeof(msg),
-             "Fix sp/porepressure: %s at step " BIGINT_FORMAT "; the DEM step is probably above the undrained "
-             "stability limit (see the limit reported at the start of the run) or particles overlap badly",
-             s.message.c_str(), update->ntimestep);
-  error->all(FLERR, msg);
+  error->all(FLERR, PoreSP::error_text(s, update->ntimestep, update->dt * nevery_, nevery_, dt_fluid_).c_str());
 }
 
 // Each wall given to the fix carries the fluid's push (p_wall - p_ref) A itself.

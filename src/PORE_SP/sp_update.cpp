@@ -917,6 +917,39 @@ Status Update::advance(const Frame &f, double *const *rows, double dt, Comm &c)
   return s;
 }
 
+std::string error_text(const Status &s, long step, double dt_every, int every, double dt_fluid)
+{
+  char msg[640];
+  const char *m = s.message.c_str();
+  // near the undrained step limit (a third of it: held forces for every > 1 lower it
+  // 2.3-2.9x, bench/stability) the step is the suspect; well below, a local collapse
+  if (s.code == Status::UNSTABLE && dt_every > dt_fluid / 3.0)
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: unstable coupling at step %ld: %s; the DEM step x 'every' must stay below the "
+             "undrained stability limit %g s: use timestep <= %g with every %d",
+             step, m, dt_fluid, dt_fluid / every, every);
+  else if (s.code == Status::UNSTABLE)
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: unstable coupling at step %ld: %s, with the DEM step x 'every' (%g s) well below "
+             "the undrained limit %g s: the skeleton collapsed locally under grain-scale pressure differences (a "
+             "sample undrained at the grain scale); a larger h_over_d or a higher permeability (time scaling, "
+             "doc/howto_saturated_rock.md) spreads them",
+             step, m, dt_every, dt_fluid);
+  else if (s.code == Status::MODE)
+    snprintf(msg, sizeof(msg), "Fix sp/porepressure: %s (step %ld)", m, step);
+  else if (s.code == Status::SUBSTEPS)
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: %s at step %ld; lower the permeability (or scale time, see the doc) or use a "
+             "smaller 'every'",
+             m, step);
+  else
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: %s at step %ld; the DEM step is probably above the undrained stability limit "
+             "(see the limit reported at the start of the run) or particles overlap badly",
+             m, step);
+  return msg;
+}
+
 double Update::surface_scale() const
 {
   double t = 0.0;

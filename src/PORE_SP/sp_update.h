@@ -128,6 +128,10 @@ struct Status {
   std::string message;
 };
 
+// The ERROR text (with the style's prefix) for a failed update at step, with the DEM step
+// x every (dt_every) and the undrained limit on it (dt_fluid), the same on both hosts.
+std::string error_text(const Status &s, long step, double dt_every, int every, double dt_fluid);
+
 // Global figures of the last update and of the state (thermo output).
 struct Stats {
   double p_mean = 0, p_min = 0, p_max = 0;
