@@ -950,6 +950,15 @@ std::string error_text(const Status &s, long step, double dt_every, int every, d
   return msg;
 }
 
+double Update::min_storage(const Frame &f, double *const *rows, Comm &c) const
+{
+  double m = -std::numeric_limits<double>::infinity();  // max of -S_s
+  for (int i = 0; i < f.nlocal; ++i)
+    if (f.active[i]) m = std::max(m, -P_.storage(rows[i][COL_N]));
+  c.max(&m, 1);
+  return -m;
+}
+
 double Update::surface_scale() const
 {
   double t = 0.0;

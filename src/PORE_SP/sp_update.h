@@ -237,6 +237,9 @@ class Update {
   // pairs. Without a drained boundary (*sealed = true) half the body's largest extent,
   // the length over which the flow evens out pressures inside it.
   double drainage_length(const Frame &f, Comm &c, bool *sealed);
+  // smallest storage coefficient S_s(n) over the group (collective): the undrained step
+  // limit falls with it as the sample compacts
+  double min_storage(const Frame &f, double *const *rows, Comm &c) const;
   // wall time spent in the diffusion sub-cycles since construction [s]
   double diffusion_seconds() const { return t_diffuse_; }
 

@@ -279,6 +279,14 @@ poresp_deck_test(NAME pp_warn_convention_total DECK warn_convention.in NP 1 VARS
                  FILES ${EX}/diffusion/pack_lattice.inc
                  CHECK check_warning.py CHECK_ARGS --absent "sp/wall/servo targets are total stresses")
 
+# the undrained step limit re-evaluated with the porosity a run left: a bar compacted at its
+# wall from 0.95 of the init limit warns after the run; not moved, it does not
+poresp_deck_test(NAME pp_warn_porosity DECK warn_porosity.in NP 1 FILES ${EX}/diffusion/pack_lattice.inc
+                 CHECK check_warning.py CHECK_ARGS "the porosity fell during the run")
+poresp_deck_test(NAME pp_warn_porosity_none DECK warn_porosity.in NP 1 VARS travel=0
+                 FILES ${EX}/diffusion/pack_lattice.inc
+                 CHECK check_warning.py CHECK_ARGS --absent "the porosity fell during the run")
+
 # the cost line after each run: once per run on any number of ranks, the right update count
 foreach(np 1 2)
   poresp_deck_test(NAME pp_cost_line_np${np} DECK cost_line.in NP ${np}

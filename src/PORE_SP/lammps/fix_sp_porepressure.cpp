@@ -92,6 +92,7 @@ class PoreSPLammpsComm : public PoreSP::Comm {
 FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), h_abs_(0.0), h_over_d_(1.2), p_init_(),
       nevery_(1), h_fixed_(false), store_(nullptr), last_update_(-1), host_lastcall_(-1), dt_fluid_(0.0),
+      rho_min_(1e300), late_warned_(false),
       comm_data_(nullptr), comm_width_(1), ff_lastcall_(-1), ff_n_(-1), t_fix_(0.0), t_run0_(0.0), nupd_run_(0),
       nrefresh0_(0), mixed_warned_(false)
 {
@@ -308,6 +309,7 @@ void FixSPPorePressure::stability_report()
   }
   double rho = 1e300;
   MPI_Allreduce(&rhomin, &rho, 1, MPI_DOUBLE, MPI_MIN, world);
+  rho_min_ = rho;
   if (rho >= 1e300) return;
   const double Ss = P_.storage(P_.n0);
   dt_fluid_ = PoreSP::fluid_stable_dt(P_.h, rho, P_.alpha, Ss);
@@ -481,6 +483,20 @@ void FixSPPorePressure::post_run()
              "displacement at the last frozen update %.3g h; kept over %ld list rebuilds of LAMMPS)",
              core_->refreshes() - nrefresh0_, nupd_run_, P_.geometry_tol, core_->last_rel(), core_->kept_rebuilds());
     log_line(msg);
+  }
+  // the undrained limit again with the lowest porosity the run left (it falls as the
+  // sample compacts): a WARNING once when the step x every now exceeds it
+  if (P_.mode != PoreSP::MODE_DRAINED && !late_warned_ && rho_min_ < 1e300) {
+    PoreSPLammpsComm cs(this);
+    const double Ss = core_->min_storage(frame(), store_, cs);
+    const double dtf = PoreSP::fluid_stable_dt(P_.h, rho_min_, P_.alpha, Ss);
+    if (update->dt * nevery_ > dtf && update->dt * nevery_ <= dt_fluid_) {
+      late_warned_ = true;
+      snprintf(msg, sizeof(msg), "Fix sp/porepressure: the porosity fell during the run (smallest S_s %g 1/Pa): "
+               "the undrained limit is now %g s, below the DEM step x every %g s; use timestep <= %g", Ss, dtf,
+               update->dt * nevery_, dtf / nevery_);
+      if (comm->me == 0) error->warning(FLERR, std::string(msg));
+    }
   }
   // the scene line (sp_scene.h): Pi, t_d and the run time in t_d, B; a WARNING where a
   // cheaper mode models the scene as well, or the chosen limit mode does not fit it
