@@ -68,6 +68,12 @@ function(poresp_deck_test)
   endforeach()
   add_test(NAME ${T_NAME} COMMAND ${PORESP_PYTHON} ${PORESP_RUN_CASE} ${args})
   set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT})
+  if(T_NP GREATER 1)
+    # Open MPI busy-waits by default: an oversubscribed multi-rank case beside another test
+    # on a 2-core machine crawled (servowall_stress_np3: 3 s alone, 180 s timeout in the
+    # suite). Yield when idle, and book two cores so that ctest -j2 runs it alone.
+    set_tests_properties(${T_NAME} PROPERTIES PROCESSORS 2 ENVIRONMENT OMPI_MCA_mpi_yield_when_idle=1)
+  endif()
 endfunction()
 
 file(GLOB subdirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
