@@ -136,6 +136,22 @@ inline SceneReport scene_report(const Params &P, const Scene &s)
   return r;
 }
 
+// The undrained step limit again with the smallest S_s a run left (the porosity falls as
+// a sample compacts): the WARNING text when the DEM step x every (within the limit at
+// init, dt_init) now exceeds it, else "". Mode drained has no fluid stiffness.
+inline std::string late_step_warning(const Params &P, double rho, double Ss_min, double dt_every, double dt_init,
+                                     int every)
+{
+  if (P.mode == MODE_DRAINED) return std::string();
+  const double dtf = fluid_stable_dt(P.h, rho, P.alpha, Ss_min);
+  if (!(dt_every > dtf && dt_every <= dt_init)) return std::string();
+  char msg[320];
+  snprintf(msg, sizeof(msg), "Fix sp/porepressure: the porosity fell during the run (smallest S_s %g 1/Pa): the "
+           "undrained limit is now %g s, below the DEM step x every %g s; use timestep <= %g", Ss_min, dtf, dt_every,
+           dtf / every);
+  return msg;
+}
+
 // What the fix keeps between runs for its scene line: the state at its first run, the
 // time spent since, and the WARNINGs given (each kind once). Decks that run in chunks get
 // a line whenever the time since the first run has doubled.

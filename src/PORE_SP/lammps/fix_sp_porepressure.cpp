@@ -484,24 +484,17 @@ void FixSPPorePressure::post_run()
              core_->refreshes() - nrefresh0_, nupd_run_, P_.geometry_tol, core_->last_rel(), core_->kept_rebuilds());
     log_line(msg);
   }
-  // the undrained limit again with the lowest porosity the run left (it falls as the
-  // sample compacts): a WARNING once when the step x every now exceeds it
-  if (P_.mode != PoreSP::MODE_DRAINED && !late_warned_ && rho_min_ < 1e300) {
-    PoreSPLammpsComm cs(this);
-    const double Ss = core_->min_storage(frame(), store_, cs);
-    const double dtf = PoreSP::fluid_stable_dt(P_.h, rho_min_, P_.alpha, Ss);
-    if (update->dt * nevery_ > dtf && update->dt * nevery_ <= dt_fluid_) {
-      late_warned_ = true;
-      snprintf(msg, sizeof(msg), "Fix sp/porepressure: the porosity fell during the run (smallest S_s %g 1/Pa): "
-               "the undrained limit is now %g s, below the DEM step x every %g s; use timestep <= %g", Ss, dtf,
-               update->dt * nevery_, dtf / nevery_);
-      if (comm->me == 0) error->warning(FLERR, std::string(msg));
-    }
+  PoreSPLammpsComm c(this);
+  // the undrained limit with the porosity the run left: a WARNING once (sp_scene.h)
+  if (!late_warned_ && rho_min_ < 1e300) {
+    const std::string w = PoreSP::late_step_warning(P_, rho_min_, core_->min_storage(frame(), store_, c),
+                                                    update->dt * nevery_, dt_fluid_, nevery_);
+    late_warned_ = !w.empty();
+    if (late_warned_ && comm->me == 0) error->warning(FLERR, w);
   }
   // the scene line (sp_scene.h): Pi, t_d and the run time in t_d, B; a WARNING where a
   // cheaper mode models the scene as well, or the chosen limit mode does not fit it
   std::string line, warn;
-  PoreSPLammpsComm c(this);
   if (scene_.finish(P_, *core_, c, update->ntimestep, update->dt, wall_samples(), t_fix_, &line, &warn)) {
     log_line(line.c_str());
     if (!warn.empty() && comm->me == 0) error->warning(FLERR, warn);
