@@ -48,8 +48,8 @@ FixSPWallServo::FixSPWallServo(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg),
       axis_(-1), side_(0), x0_(0.0), mode_(MODE_FIXED),
       Ew_(0.0), nuw_(0.0), Ew_set_(false), nuw_set_(false),
-      beta_(0.1), gain_(0.0), vmax_(0.0), alpha_(AUTO_ALPHA),
-      rmin_(0.0), xw_(0.0), vw_(0.0), vnext_(0.0), fluid_p_(0.0), fluid_k_(0.0)
+      beta_(0.1), gain_(0.0), vmax_(0.0), alpha_(AUTO_ALPHA), integral_(0.0),
+      rmin_(0.0), xw_(0.0), vw_(0.0), vnext_(0.0), fluid_p_(0.0), fluid_k_(0.0), vint_(0.0)
 {
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Fix sp/wall/servo requires an atom style with per-particle radius and "
@@ -133,6 +133,12 @@ FixSPWallServo::FixSPWallServo(LAMMPS *lmp, int narg, char **arg)
           snprintf(msg, sizeof(msg), "Fix sp/wall/servo: vmax = %s must be > 0 (or auto)", val);
           error->all(FLERR, msg);
         }
+      }
+    } else if (strcmp(kw, "integral") == 0) {
+      integral_ = number(kw, val);
+      if (!(integral_ >= 0.0 && integral_ < 1.0)) {
+        snprintf(msg, sizeof(msg), "Fix sp/wall/servo: integral = %s must lie in [0, 1)", val);
+        error->all(FLERR, msg);
       }
     } else {
       snprintf(msg, sizeof(msg), "Fix sp/wall/servo: unknown keyword '%s'", kw);
@@ -367,6 +373,7 @@ void FixSPWallServo::wall_forces()
     // the fluid's stiffness counts with the contacts' (set by fix sp/porepressure)
     double vn = PoreSP::servo_velocity(Fw, Ft, -side_, gain_, glob[1] + fluid_k_ * A, glob[2], update->dt,
                                        alpha_, vmax_in_use());
+    vn = PoreSP::servo_integral(vn, vint_, integral_, glob[1] + glob[2] > 0.0, vmax_in_use());
     // one wall on every rank, bit for bit
     MPI_Bcast(&vn, 1, MPI_DOUBLE, 0, world);
     vnext_ = vn;
@@ -385,11 +392,11 @@ double FixSPWallServo::compute_vector(int n)
 
 void FixSPWallServo::write_restart(FILE *fp)
 {
-  double list[5] = {xw_, vw_, vnext_, fluid_p_, fluid_k_};
+  double list[6] = {xw_, vw_, vnext_, fluid_p_, fluid_k_, vint_};
   if (comm->me == 0) {
-    int size = 5 * sizeof(double);
+    int size = 6 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 5, fp);
+    fwrite(list, sizeof(double), 6, fp);
   }
 }
 
@@ -401,6 +408,7 @@ void FixSPWallServo::restart(char *buf)
   vnext_ = list[2];
   fluid_p_ = list[3];
   fluid_k_ = list[4];
+  vint_ = list[5];
   out_[OUT_POSITION] = xw_;
 }
 

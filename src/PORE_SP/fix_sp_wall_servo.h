@@ -81,6 +81,7 @@ class FixSPWallServo : public Fix {
   double gain_;       // <= 0: automatic law
   double vmax_;       // <= 0: automatic, 1e-3 r_min / dt
   double alpha_;      // relaxation factor of the automatic law
+  double integral_;   // integral share per step (0: proportional only)
 
   // ---- derived ----
   std::vector<double> Estar_;  // per atom type (index = type)
@@ -92,6 +93,7 @@ class FixSPWallServo : public Fix {
   double vnext_;      // servo velocity for the next step
   double fluid_p_;    // pore pressure on the wall above p_ref [Pa]
   double fluid_k_;    // its undrained stiffness per area [Pa/m]
+  double vint_;       // integral part of the servo velocity [m/s]
   double out_[NOUT];
 
   double number(const char *kw, const char *val);

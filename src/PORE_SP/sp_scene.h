@@ -152,6 +152,57 @@ inline std::string late_step_warning(const Params &P, double rho, double Ss_min,
   return msg;
 }
 
+// The undrained stability limit (P5) at init, from the lightest grain material (density
+// rho): the limit on dt x every, the log line, and the WARNING text when the deck's step
+// x every exceeds it ("" otherwise; mode drained adds no fluid stiffness).
+struct StepLimit {
+  double dt_fluid;
+  std::string line, warning;
+};
+inline StepLimit step_limit(const Params &P, double rho, double dt, int every)
+{
+  StepLimit r;
+  const double Ss = P.storage(P.n0);
+  r.dt_fluid = fluid_stable_dt(P.h, rho, P.alpha, Ss);
+  const double D = P.mobility(P.n0) / Ss;
+  char msg[512];
+  snprintf(msg, sizeof(msg),
+           "Fix sp/porepressure: h = %g, diffusivity D = %g m^2/s, diffusion time h^2/D = %g s, coupling interval "
+           "%d x %g s; alpha = %g, undrained stiffening alpha^2/S_s = %g Pa allows a DEM step of about %g s",
+           P.h, D, P.h * P.h / D, every, dt, P.alpha, P.alpha * P.alpha / Ss, r.dt_fluid);
+  r.line = msg;
+  if (P.mode != MODE_DRAINED && dt * every > r.dt_fluid) {
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: DEM step x coupling interval (%g s) exceeds the undrained stability limit %g s "
+             "(fluid stiffness); use timestep <= %g or a smaller 'every'",
+             dt * every, r.dt_fluid, r.dt_fluid / every);
+    r.warning = msg;
+  }
+  return r;
+}
+
+// The fix's share of a run's wall time (t_fix and t_run, the largest over the ranks)
+// and, with geometry_tol, how often the geometry was refreshed; host names the host.
+inline std::string run_time_lines(const Params &P, const Update &core, long nupd, long nrefresh0, double t_fix,
+                                  double t_run, const char *host)
+{
+  char msg[320];
+  snprintf(msg, sizeof(msg),
+           "Fix sp/porepressure: %ld pressure updates, %.4g s in the fix of %.4g s run time (%.1f%%; %.3g ms per "
+           "update incl. the per-step forces; pair sweeps %s)",
+           nupd, t_fix, t_run, 100.0 * t_fix / t_run, nupd > 0 ? 1e3 * t_fix / nupd : 0.0,
+           P.simd ? "AVX2+FMA" : "baseline");
+  std::string out = msg;
+  if (P.geometry_tol > 0.0 && nupd > 0) {
+    snprintf(msg, sizeof(msg),
+             "\nFix sp/porepressure: geometry refreshed at %ld of %ld updates (geometry_tol %g; largest relative "
+             "displacement at the last frozen update %.3g h; kept over %ld list rebuilds of %s)",
+             core.refreshes() - nrefresh0, nupd, P.geometry_tol, core.last_rel(), core.kept_rebuilds(), host);
+    out += msg;
+  }
+  return out;
+}
+
 // What the fix keeps between runs for its scene line: the state at its first run, the
 // time spent since, and the WARNINGs given (each kind once). Decks that run in chunks get
 // a line whenever the time since the first run has doubled.

@@ -102,6 +102,23 @@ inline double servo_velocity(double F, double Ft, int opening, double gain, doub
   return opening * v;
 }
 
+// Integral part of the servo: a wall that must keep moving to hold its stress (a
+// consolidating or creeping specimen) lags by v (K dt + C) / alpha under the proportional
+// law alone; vint accumulates the share `ki` of the proportional velocity vp per step
+// while the wall has contacts (no wind-up in free flight), and the wall moves at
+// vp + vint, both within vmax. ki = 0 returns vp.
+inline double servo_integral(double vp, double &vint, double ki, bool in_contact, double vmax)
+{
+  if (!(ki > 0.0)) return vp;
+  if (in_contact) vint += ki * vp;
+  if (vint > vmax) vint = vmax;
+  if (vint < -vmax) vint = -vmax;
+  double v = vp + vint;
+  if (v > vmax) v = vmax;
+  if (v < -vmax) v = -vmax;
+  return v;
+}
+
 }  // namespace PoreSP
 
 #endif

@@ -47,6 +47,7 @@ servowall_error(bad_nu "face zhi position 0.01 nu 0.7" "nu = 0.7 must lie in")
 servowall_error(bad_area "face zhi position 0.01 stress 1e4 area 0" "area = 0 must be > 0")
 servowall_error(bad_gain "face zhi position 0.01 stress 1e4 gain 0" "gain = 0 must be > 0")
 servowall_error(bad_vmax "face zhi position 0.01 stress 1e4 vmax -2" "vmax = -2 must be > 0")
+servowall_error(bad_integral "face zhi position 0.01 stress 1e4 integral 1" "integral = 1 must lie in")
 servowall_error(bad_damping "face zhi position 0.01 damping -0.1" "damping = -0.1 must be >= 0")
 servowall_error(periodic_axis "face xlo position 0.0" "face xlo lies on a periodic axis")
 servowall_error(unknown_variable "face zhi position 0.01 stress v_nothere"

@@ -127,3 +127,35 @@ TEST(SPWall, ServoConvergesOnSeriesSprings)
   }
   EXPECT_NEAR(F, Ft, 1e-6 * Ft);
 }
+
+// A specimen that creeps away from the wall (series springs whose far end moves at u,
+// as a consolidating column does): the proportional law lags by u dt K / alpha (its
+// steady state, C = 0); the integral part removes the lag and does not wind up while the
+// wall is out of contact.
+TEST(SPWall, ServoIntegralRemovesCreepLag)
+{
+  const double K = 1e6, Ks = 2e5, dt = 1e-6, Ft = 10.0, u = 1e-4, alpha = 0.5;
+  const double keff = K * Ks / (K + Ks);
+  auto run = [&](double ki, int nstep) {
+    double x = Ft / keff, y = 0.0, vint = 0.0, F = Ft;
+    for (int s = 0; s < nstep; ++s) {
+      F = keff * (x - y > 0 ? x - y : 0.0);
+      double v = servo_velocity(F, Ft, +1, 0.0, K, 0.0, dt, alpha, 1.0);
+      v = servo_integral(v, vint, ki, true, 1.0);
+      x -= v * dt;  // closing = +x here
+      y += u * dt;
+    }
+    return Ft - F;
+  };
+  const double lag = u * dt * K / alpha;
+  EXPECT_NEAR(run(0.0, 20000), lag, 1e-3 * lag);
+  EXPECT_LT(std::fabs(run(0.003, 20000)), 1e-3 * lag);
+  EXPECT_LT(std::fabs(run(0.02, 20000)), 1e-3 * lag);
+  // ki = 0 is the proportional law itself; out of contact the integral is held
+  double vint = 0.25;
+  EXPECT_EQ(servo_integral(0.1, vint, 0.0, true, 1.0), 0.1);
+  EXPECT_EQ(servo_integral(0.1, vint, 0.5, false, 1.0), 0.35);
+  EXPECT_EQ(vint, 0.25);
+  EXPECT_EQ(servo_integral(0.9, vint, 0.5, true, 1.0), 1.0);  // within vmax
+  EXPECT_EQ(vint, 0.7);
+}

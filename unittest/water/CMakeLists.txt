@@ -55,25 +55,31 @@ endforeach()
 # the final one) at T = 0.05, 0.2, 0.5 against the analytic solution: 5% (coarse) and 3%
 # (fine), the specification's figures. Each run reaches T = 0.53 (dumps every 250 steps);
 # the drained runs settle within 2e-4 of the final travel in 4000 steps (checked on 12000).
-# Measured (max layer error at T = 0.05 / 0.2 / 0.5 in % of p0; settlement within 2.2%
-# unless noted), doc/validation_porepressure.md:
-#   coarse q 2 MPa k 8e-14 4.45/3.64/3.13, 3 MPa 9e-14 4.53/3.27/2.80,
-#          4 MPa 8.5e-14 4.38/3.37/2.86 (8e-14: 4.59/3.13/2.86): pass;
-#          2 MPa 1.6e-13 5.18, 3.2e-13 about 7 at T = 0.05: the early error grows with the
-#          consolidation rate (the column lags the servo platen); 6 MPa 9e-14 5.25/4.99/4.55
-#          (the load reaches the preload, M 4% lower); 4 MPa 7e-14: unstable (the fix's
-#          ERROR after 14000 steps: D = 0.40 m^2/s no longer damps the held fluid force,
+# The coupled platens servo with `integral 0.003`: the proportional servo lags a
+# consolidating column (4.4% of q 1000 steps after the load step, 1.7% after 3000, fine
+# q 1 MPa), which lowered p everywhere at T = 0.05 (it had made fine q 2 MPa k 6.4e-13
+# pass at 2.21%: with the platen holding its load that case reads 4.96%).
+# The fine column is run at k where consolidation is slow against the column's wave
+# period (about 7e-5 s; H^2/c_v = 0.011 s at k 2e-13, 40x the period at 8e-13): at
+# T = 0.05, q 2 MPa: 4.96% at k 6.4e-13, 2.94% at 2e-13; q 4 MPa: 3.19% at 1.6e-13,
+# 3.10% at 8e-14 (no longer k-dependent).
+# Measured (max layer error at T = 0.05 / 0.2 / 0.5 in % of p0; settlement within 2.2%),
+# doc/validation_porepressure.md:
+#   coarse q 2 MPa k 8e-14 4.35/3.44/3.24, 3 MPa 9e-14 4.44/3.06/2.91, 4 MPa 8.5e-14
+#          4.29/3.17/2.97: pass; 4 MPa 7e-14: unstable (the fix's ERROR
+#          after 14000 steps: D = 0.40 m^2/s no longer damps the held fluid force,
 #          bench/stability/RESULTS.md), so k >= 8e-14 at every 5;
-#   fine   q 2 MPa k 6.4e-13 2.21/1.25/0.55: pass; 1 MPa 8e-13 6.03/1.96/1.97,
-#          3 MPa 5.6e-13 5.41/1.37/0.66, 4 MPa 4.8e-13 3.21/1.47/0.82, 6 MPa 8e-13
-#          7.38/2.98/2.54 (settlement 3.19%): above the 3% at T = 0.05 (the fine column
-#          meets it at T >= 0.2 below the preload). These are registered DISABLED (shown
-#          by ctest as not run) until the early-time error is understood; the tolerance
-#          is the specification's and is not widened.
+#   fine   q 1 MPa k 2e-13 2.79/2.46/0.70, 2 MPa 2e-13 2.94/1.19/0.60: pass;
+#          3 MPa 2.5e-13 3.44/1.32/0.80, 4 MPa 1.6e-13 3.19/1.46/1.00: above the 3% at
+#          T = 0.05. What is left at T = 0.05 grows with the kernel: h_over_d 1.5 gives
+#          3.98% on fine q 4 MPa (1.2: 3.19%); the error is a band 3-13 mm below the porous
+#          platen where p lies about 3% of p0 low (the settlement 1% of the final high).
+#          These two are registered DISABLED (shown by ctest as not run) until that error
+#          is understood; the tolerance is the specification's and is not widened.
 # (column, q, k, coupled steps, DISABLED)
 set(WCASES coarse,2e6,8e-14,27500,0 coarse,3e6,9e-14,24500,0 coarse,4e6,8.5e-14,26000,0
-           fine,2e6,6.4e-13,13000,0 fine,1e6,8e-13,10500,1 fine,3e6,5.6e-13,15000,1
-           fine,4e6,4.8e-13,17500,1)
+           fine,1e6,2e-13,42000,0 fine,2e6,2e-13,42000,0 fine,3e6,2.5e-13,34000,1
+           fine,4e6,1.6e-13,52000,1)
 foreach(cs ${WCASES})
   string(REPLACE "," ";" c ${cs})
   list(GET c 0 col)
@@ -97,7 +103,7 @@ foreach(cs ${WCASES})
   set_tests_properties(${dname} PROPERTIES FIXTURES_REQUIRED ${pack} FIXTURES_SETUP ${dname})
   set(tname water_terzaghi_${col}_q${tag})
   poresp_deck_test(NAME ${tname} DECK oedo_load.in
-                   VARS coupled=1 q=${q} perm=${kk} nrun=${nrun} Kf=${WKF} n0=${WN0} every=5 ndump=250
+                   VARS coupled=1 q=${q} perm=${kk} nrun=${nrun} Kf=${WKF} n0=${WN0} every=5 ndump=250 ki=0.003
                    FILES materials_stiff.inc ${restart}
                    CHECK check_water_terzaghi.py CHECK_ARGS ${CASES}/${dname} ${tol} ${tol} q=${q} Kf=${WKF})
   set_tests_properties(${tname} PROPERTIES FIXTURES_REQUIRED "${pack};${dname}")

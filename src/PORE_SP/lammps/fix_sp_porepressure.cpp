@@ -311,23 +311,10 @@ void FixSPPorePressure::stability_report()
   MPI_Allreduce(&rhomin, &rho, 1, MPI_DOUBLE, MPI_MIN, world);
   rho_min_ = rho;
   if (rho >= 1e300) return;
-  const double Ss = P_.storage(P_.n0);
-  dt_fluid_ = PoreSP::fluid_stable_dt(P_.h, rho, P_.alpha, Ss);
-  const double D = P_.mobility(P_.n0) / Ss;
-  char msg[512];
-  snprintf(msg, sizeof(msg),
-           "Fix sp/porepressure: h = %g, diffusivity D = %g m^2/s, diffusion time h^2/D = %g s, coupling interval "
-           "%d x %g s; alpha = %g, undrained stiffening alpha^2/S_s = %g Pa allows a DEM step of about %g s",
-           P_.h, D, P_.h * P_.h / D, nevery_, update->dt, P_.alpha, P_.alpha * P_.alpha / Ss, dt_fluid_);
-  log_line(msg);
-  // mode drained adds no fluid stiffness (the water flows away at once)
-  if (P_.mode != PoreSP::MODE_DRAINED && update->dt * nevery_ > dt_fluid_ && comm->me == 0) {
-    snprintf(msg, sizeof(msg),
-             "Fix sp/porepressure: DEM step x coupling interval (%g s) exceeds the undrained stability limit %g s "
-             "(fluid stiffness); use timestep <= %g or a smaller 'every'",
-             update->dt * nevery_, dt_fluid_, dt_fluid_ / nevery_);
-    error->warning(FLERR, std::string(msg));
-  }
+  const PoreSP::StepLimit lim = PoreSP::step_limit(P_, rho, update->dt, nevery_);
+  dt_fluid_ = lim.dt_fluid;
+  log_line(lim.line.c_str());
+  if (!lim.warning.empty() && comm->me == 0) error->warning(FLERR, lim.warning);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -470,20 +457,7 @@ void FixSPPorePressure::post_run()
   double loc[2] = {t_fix_, trun}, glob[2];
   MPI_Allreduce(loc, glob, 2, MPI_DOUBLE, MPI_MAX, world);
   if (glob[1] <= 0.0) return;
-  char msg[320];
-  snprintf(msg, sizeof(msg),
-           "Fix sp/porepressure: %ld pressure updates, %.4g s in the fix of %.4g s run time (%.1f%%; %.3g ms per "
-           "update incl. the per-step forces; pair sweeps %s)",
-           nupd_run_, glob[0], glob[1], 100.0 * glob[0] / glob[1], nupd_run_ > 0 ? 1e3 * glob[0] / nupd_run_ : 0.0,
-           P_.simd ? "AVX2+FMA" : "baseline");
-  log_line(msg);
-  if (P_.geometry_tol > 0.0 && nupd_run_ > 0) {
-    snprintf(msg, sizeof(msg),
-             "Fix sp/porepressure: geometry refreshed at %ld of %ld updates (geometry_tol %g; largest relative "
-             "displacement at the last frozen update %.3g h; kept over %ld list rebuilds of LAMMPS)",
-             core_->refreshes() - nrefresh0_, nupd_run_, P_.geometry_tol, core_->last_rel(), core_->kept_rebuilds());
-    log_line(msg);
-  }
+  log_line(PoreSP::run_time_lines(P_, *core_, nupd_run_, nrefresh0_, glob[0], glob[1], "LAMMPS").c_str());
   PoreSPLammpsComm c(this);
   // the undrained limit with the porosity the run left: a WARNING once (sp_scene.h)
   if (!late_warned_ && rho_min_ < 1e300) {
