@@ -532,6 +532,61 @@ inline void half_dirichlet_images(const HalfPairList &L, const double *xs, const
   for_image_pairs(L, xs, axis, pos, R, term);
 }
 
+// First-moment correction of the rows next to a drained wall. The difference Laplacian
+// sum_j c_ij (p_j - p_i) is exact for a linear field only where the neighbours' first
+// moment B_i = sum_j c_ij (x_j - x_i) vanishes. By a flat wall the grains stand in layers
+// and, with their images, leave a gap at the plane, so B_i (along the wall normal) is
+// not zero and a linear drop to the wall reads as a spurious source: a column drained
+// through a porous platen drained as if the platen sat about a quarter of a grain lower
+// (rigid fine column of unittest/water, 1.9% of p0 at T = 0.05, 2.9% at h/d 1.5). Each
+// row with images of the plane gets the term k_i (p_w - p_i), k_i = B_i / s_i, s_i its
+// distance to the plane: with the one-sided gradient (p_i - p_w) / s_i it subtracts
+// B_i . grad p, so pairs + images + this term give zero for any field linear in the
+// normal (the first-order consistency of corrected SPH Laplacians near boundaries,
+// e.g. Fatehi & Manzari 2011, with the gradient taken from the wall value). img holds
+// the image terms of this plane only; Ss are the rows' storages (as in half_apply). It is
+// a flux to the wall, like the images, so the fluid exchanged between grains stays
+// conserved. |k_i| stays below 0.12 of the row's diagonal in the packs tried; k_i is
+// bounded below by -diag/2 so that no row can lose its decay towards p_w.
+struct WallMomentTerm {
+  int i;
+  double k;
+  double pw;
+};
+
+inline double wall_moment_rate(const WallMomentTerm &t, const double *p) { return t.k * (t.pw - p[t.i]); }
+
+inline void half_wall_moments(const HalfPairList &L, const double *xs, const double *om, const double *Ss,
+                              const ImageTerm *img, size_t nimg, const double *diag, int axis, double pos,
+                              double pw, double smin, std::vector<WallMomentTerm> &out)
+{
+  const int nl = L.nlocal;
+  std::vector<double> B(nl, 0.0);
+  std::vector<char> has(nl, 0);
+  for (size_t m = 0; m < nimg; ++m) {
+    const ImageTerm &t = img[m];
+    B[t.i] += t.c * ((2.0 * pos - xs[3 * t.j + axis]) - xs[3 * t.i + axis]);
+    has[t.i] = 1;
+  }
+  const int *jj = L.j.data();
+  const double *cc = L.c.data();
+  for (int i = 0; i < nl; ++i) {
+    const int mm = L.mid[i], e = L.first[i + 1];
+    for (int m = L.first[i]; m < e; ++m) {
+      const int k = jj[m];
+      const double dz = xs[3 * k + axis] - xs[3 * i + axis];
+      if (has[i]) B[i] += om[k] * cc[m] * dz / Ss[i];
+      if (m < mm && has[k]) B[k] -= om[i] * cc[m] * dz / Ss[k];
+    }
+  }
+  for (int i = 0; i < nl; ++i) {
+    if (!has[i]) continue;
+    const double s = xs[3 * i + axis] - pos;
+    if (!(std::fabs(s) > smin)) continue;
+    out.push_back(WallMomentTerm{i, std::max(B[i] / s, -0.5 * diag[i]), pw});
+  }
+}
+
 // force_terms for all owned particles, into ga[6 i ..] = {G (3), a (3)}:
 // G = sum_j Omega_j (p_j - p_i) grad_i W_ij and a = -2 Omega_i sum_j Omega_j grad_i W_ij.
 // For j, grad_j W = -v and p_i - p_j = -dp: the same G term, the opposite a term.

@@ -477,14 +477,27 @@ Status Update::diffuse(const Frame &f, double *const *rows, double dt, Comm &c)
   // drained walls: image terms of the rows next to each plane (on the geometry in use,
   // so on the reference plane while frozen); they join the diagonal
   img_.clear();
+  wmom_.clear();
   const size_t nsw = f.walls.size();
+  std::vector<size_t> img_first;
   for (size_t k = 0; k < f.drained_walls.size(); ++k) {
     const DrainedPlane &w = f.drained_walls[k];
     const double pos = frozen_now_ ? frozen_.wall_ref_[nsw + k] : w.pos;
+    img_first.push_back(img_.size());
     half_dirichlet_images(pairs, xs.data(), om.data(), kap.data(), ssd.data(), eta2_, kern_, w.axis, pos, w.value,
                           img_);
   }
   for (const ImageTerm &t : img_) diag[t.i] += t.c;
+  // and their rows' first-moment terms (sp_sweeps.h), each plane with its own images
+  for (size_t k = 0; k < f.drained_walls.size(); ++k) {
+    const DrainedPlane &w = f.drained_walls[k];
+    const double pos = frozen_now_ ? frozen_.wall_ref_[nsw + k] : w.pos;
+    const size_t e = (k + 1 < img_first.size()) ? img_first[k + 1] : img_.size();
+    half_wall_moments(pairs, xs.data(), om.data(), ssd.data(), img_.data() + img_first[k], e - img_first[k],
+                      diag.data(), w.axis, pos, w.value, 1e-3 * P_.h, wmom_);
+  }
+  for (const WallMomentTerm &t : wmom_)
+    if (t.k > 0.0) diag[t.i] += t.k;
   double dmax = 0.0;
   for (int i = 0; i < nlocal; ++i)
     if (free_[i]) dmax = std::max(dmax, diag[i]);
@@ -514,6 +527,7 @@ Status Update::diffuse(const Frame &f, double *const *rows, double dt, Comm &c)
     if (sub > 0) c.forward(u.data(), 1);
     SP_SWEEP(P_.simd, half_apply, pairs, om.data(), u.data(), ssd.data(), lap_.data());
     for (const ImageTerm &t : img_) lap_[t.i] += image_rate(t, u.data());
+    for (const WallMomentTerm &t : wmom_) lap_[t.i] += wall_moment_rate(t, u.data());
     for (int i = 0; i < nlocal; ++i) {
       if (!free_[i]) continue;
       u[i] += dts * lap_[i];

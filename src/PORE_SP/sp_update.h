@@ -274,6 +274,7 @@ class Update {
   std::vector<double> xbuild_;
   std::vector<int> free_;
   std::vector<ImageTerm> img_;
+  std::vector<WallMomentTerm> wmom_;  // first-moment terms of the drained walls' rows
   std::vector<double> lap_;
   std::vector<double> force_;    // fluid force of the owned, 3 per particle
   std::vector<double> wall_p_, wall_k_;

@@ -187,6 +187,74 @@ TEST(Lattice3D, DrainedWallImagesContinueLinearField)
   EXPECT_TRUE(none.empty());
 }
 
+// A drained wall on a disordered pack (half_wall_moments): pairs + images alone leave a
+// spurious Laplacian of a field linear in the wall normal (the layered grains' first
+// moment B_i is not zero); with the first-moment terms every row next to the wall reads
+// zero for it, to round-off, also for a varying mobility; exactly the rows with images get
+// a term. The terms are a flux to the wall: none for p = p_w.
+TEST(HalfList, DrainedWallMomentsExactForLinearField)
+{
+  Lattice lat(10, 1.0e-3, 3);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jit(-0.25e-3, 0.25e-3);
+  for (auto &x : lat.x)
+    for (int d = 0; d < 3; ++d) x[d] += jit(rng);
+  const int n = lat.size();
+  const Kernel k(KERNEL_WENDLAND_C2, 3, 1.3e-3);
+  const double eta2 = eta2_factor() * k.h * k.h, pos = -0.55e-3, pw = 2e5, G = 3e7;
+  std::vector<double> xs(3 * n);
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) xs[3 * i + d] = lat.x[i][d];
+  HalfPairList H;
+  H.build(n, n, xs.data(), lat.active.data(), k.support() + 0.1e-3);
+  std::vector<double> S(n), om(n), kap(n), ss(n), p(n), flat(n, pw), lap(n), acc(NDIV * n), div(n), diag(n),
+      u(3 * n, 0.0);
+  half_geometry(H, xs.data(), k, eta2, 1.0, lat.vol.data(), S.data());
+  for (int i = 0; i < n; ++i) {
+    om[i] = lat.vol[i] / 0.6;
+    kap[i] = 1e-14 * (1.0 + 0.5 * std::cos(2e3 * lat.x[i][1]));
+    ss[i] = 1e-9;
+    p[i] = pw + G * (lat.x[i][2] - pos);
+  }
+  DIV_SWEEP(H, xs.data(), om.data(), u.data(), 3, nullptr, 0, k, kap.data(), ss.data(), acc.data(), div.data(),
+            diag.data());
+  std::vector<ImageTerm> img;
+  half_dirichlet_images(H, xs.data(), om.data(), kap.data(), ss.data(), eta2, k, 2, pos, pw, img);
+  for (const ImageTerm &t : img) diag[t.i] += t.c;
+  std::vector<WallMomentTerm> wm;
+  half_wall_moments(H, xs.data(), om.data(), ss.data(), img.data(), img.size(), diag.data(), 2, pos, pw,
+                    1e-3 * k.h, wm);
+  half_apply(H, om.data(), p.data(), ss.data(), lap.data());
+  std::vector<double> without(lap);
+  for (const ImageTerm &t : img) {
+    lap[t.i] += image_rate(t, p.data());
+    without[t.i] += image_rate(t, p.data());
+  }
+  for (const WallMomentTerm &t : wm) {
+    lap[t.i] += wall_moment_rate(t, p.data());
+    EXPECT_EQ(wall_moment_rate(t, flat.data()), 0.0);
+    EXPECT_LT(std::fabs(t.k), 0.5 * diag[t.i]) << t.i;
+  }
+  std::vector<char> near(n, 0), has_img(n, 0);
+  for (const WallMomentTerm &t : wm) near[t.i] = 1;
+  for (const ImageTerm &t : img) has_img[t.i] = 1;
+  int tested = 0;
+  double worst_without = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const int cx = static_cast<int>(std::lround(lat.x[i][0] / 1e-3));
+    const int cy = static_cast<int>(std::lround(lat.x[i][1] / 1e-3));
+    if (cx < 2 || cx > 7 || cy < 2 || cy > 7) continue;  // away from the other faces
+    EXPECT_EQ(near[i], has_img[i]) << "particle " << i;  // a term exactly where images are
+    if (!has_img[i]) continue;
+    const double scale = diag[i] * G * 1e-3;  // size of one term
+    EXPECT_NEAR(lap[i] / scale, 0.0, 1e-10) << "particle " << i;
+    worst_without = std::max(worst_without, std::fabs(without[i]) / scale);
+    ++tested;
+  }
+  EXPECT_GT(tested, 20);
+  EXPECT_GT(worst_without, 1e-3) << "pairs + images alone should not be exact on a disordered pack";
+}
+
 TEST(Lattice3D, DiffusionConservesFluidVolume)
 {
   PackSetup s(10, 1.5, 3);

@@ -102,7 +102,8 @@ set_tests_properties(rig_triax_drained PROPERTIES FIXTURES_REQUIRED "rig_prism;r
 # drained on the drained run above (run = 1e3-1e4 t_d, Pi 8e-7), mode undrained on a
 # loading at k = 1e-19 (run = 4e-5 t_d, Pi 33) to q = 3.3 MPa: q, mean p and the peak within
 # 2% of coupled, the coupled runs WARN that the limit mode would do, the limit runs do not
-# WARN that they misfit. Measured: 1e-5 (drained), 3e-3 (undrained).
+# WARN that they misfit; compared up to the earlier of the two peaks (after it the fracture
+# decides). Measured: 2.9e-3 (drained; the coupled run peaks 200 steps later), 3e-3 (undrained).
 poresp_deck_test(NAME rig_mode_drained DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
                  VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 fluid=${EX}/triaxial/drained.inc p0=5e6
                       mode=drained

@@ -186,8 +186,11 @@ elif mode == "limit":
     ref, tol, kind = sys.argv[2], float(sys.argv[3]), sys.argv[4]
     a, b = rigs.thermo("log.lammps"), rigs.thermo(os.path.join(ref, "log.lammps"))
     ka, kb = a["stage"] == 2, b["stage"] == 2
-    # up to the coupled run's peak: after it the fracture pattern (chaotic) decides
-    kb &= b["Step"] <= b["Step"][kb][np.argmax((b["s1"] - b["s3"])[kb])]
+    # up to the earlier of the two peaks: after it the fracture pattern (chaotic) decides
+    # (the coupled end-drained run may peak a few hundred steps after the drained mode)
+    pstep = lambda t, m: t["Step"][m][np.argmax((t["s1"] - t["s3"])[m])]
+    kb_all = kb.copy()
+    kb &= b["Step"] <= min(pstep(a, ka), pstep(b, kb))
     steps, ia, ib = np.intersect1d(a["Step"][ka], b["Step"][kb], return_indices=True)
     q = lambda t, m, i: (t["s1"] - t["s3"])[m][i]
     p = lambda t, m, i: t["pp[1]"][m][i]
@@ -197,12 +200,12 @@ elif mode == "limit":
     ep = np.max(np.abs(pa - pb)) / qs  # the pressure's error on the stress scale it acts on
     print(f"mode {kind} vs coupled over {len(steps)} common steps to the peak: q within {eq:.2e} and p within "
           f"{ep:.2e} of max|q| {qs:.4g} Pa (largest |p - p0| {np.max(np.abs(pb - pb[0])):.4g} Pa); "
-          f"peak q {np.max(q(a, ka, slice(None))):.6g} vs {np.max(q(b, kb, slice(None))):.6g} Pa")
+          f"peak q {np.max(q(a, ka, slice(None))):.6g} vs {np.max(q(b, kb_all, slice(None))):.6g} Pa")
     assert len(steps) >= 20, "too few common thermo rows"
     assert eq <= tol, f"q of mode {kind} off the coupled run by more than {tol}"
     assert ep <= tol, f"pore pressure of mode {kind} off the coupled run by more than {tol}"
     pk = lambda t, m: np.max((t["s1"] - t["s3"])[m])
-    assert abs(pk(a, ka) / pk(b, kb) - 1) <= tol, "peak q off the coupled run"
+    assert abs(pk(a, ka) / pk(b, kb_all) - 1) <= tol, "peak q off the coupled run"
     wref = open(os.path.join(ref, "log.lammps"), errors="replace").read()
     assert f"mode {kind} gives the same" in wref, f"the coupled run did not recommend mode {kind}"
     assert "WARNING: Fix sp/porepressure: mode" not in open("log.lammps", errors="replace").read(), \

@@ -60,26 +60,26 @@ endforeach()
 # q 1 MPa), which lowered p everywhere at T = 0.05 (it had made fine q 2 MPa k 6.4e-13
 # pass at 2.21%: with the platen holding its load that case reads 4.96%).
 # The fine column is run at k where consolidation is slow against the column's wave
-# period (about 7e-5 s; H^2/c_v = 0.011 s at k 2e-13, 40x the period at 8e-13): at
+# period (about 7e-5 s; H^2/c_v = 0.011 s at k 2e-13, 40x the period at 8e-13): measured
+# before the first-moment terms below, at
 # T = 0.05, q 2 MPa: 4.96% at k 6.4e-13, 2.94% at 2e-13; q 4 MPa: 3.19% at 1.6e-13,
 # 3.10% at 8e-14 (no longer k-dependent).
-# Measured (max layer error at T = 0.05 / 0.2 / 0.5 in % of p0; settlement within 2.2%),
+# With the drained wall's first-moment terms (doc/fix_sp_porepressure.md, Diffusion; the
+# rigid-skeleton tests below) the early error of order h near the platen is gone: before
+# them fine q 4 MPa read 3.19% at T = 0.05 (3.98% at h_over_d 1.5), the coarse column
+# 4.3-4.4%.
+# Measured (max layer error at T = 0.05 / 0.2 / 0.5 in % of p0; settlement within 1.4%),
 # doc/validation_porepressure.md:
-#   coarse q 2 MPa k 8e-14 4.35/3.44/3.24, 3 MPa 9e-14 4.44/3.06/2.91, 4 MPa 8.5e-14
-#          4.29/3.17/2.97: pass; 4 MPa 7e-14: unstable (the fix's ERROR
-#          after 14000 steps: D = 0.40 m^2/s no longer damps the held fluid force,
-#          bench/stability/RESULTS.md), so k >= 8e-14 at every 5;
-#   fine   q 1 MPa k 2e-13 2.79/2.46/0.70, 2 MPa 2e-13 2.94/1.19/0.60: pass;
-#          3 MPa 2.5e-13 3.44/1.32/0.80, 4 MPa 1.6e-13 3.19/1.46/1.00: above the 3% at
-#          T = 0.05. What is left at T = 0.05 grows with the kernel: h_over_d 1.5 gives
-#          3.98% on fine q 4 MPa (1.2: 3.19%); the error is a band 3-13 mm below the porous
-#          platen where p lies about 3% of p0 low (the settlement 1% of the final high).
-#          These two are registered DISABLED (shown by ctest as not run) until that error
-#          is understood; the tolerance is the specification's and is not widened.
+#   coarse q 2 MPa k 8e-14 2.41/2.83/2.35, 3 MPa 9e-14 2.24/2.44/2.06, 4 MPa 8.5e-14
+#          2.14/2.51/2.09; 4 MPa 7e-14: unstable (the fix's ERROR after 14000 steps:
+#          D = 0.40 m^2/s no longer damps the held fluid force, bench/stability/RESULTS.md),
+#          so k >= 8e-14 at every 5;
+#   fine   q 1 MPa k 2e-13 2.36/2.80/1.20, 2 MPa 2e-13 2.15/1.50/0.34, 3 MPa 2.5e-13
+#          2.71/0.83/0.38, 4 MPa 1.6e-13 2.26/0.80/0.56.
 # (column, q, k, coupled steps, DISABLED)
 set(WCASES coarse,2e6,8e-14,27500,0 coarse,3e6,9e-14,24500,0 coarse,4e6,8.5e-14,26000,0
-           fine,1e6,2e-13,42000,0 fine,2e6,2e-13,42000,0 fine,3e6,2.5e-13,34000,1
-           fine,4e6,1.6e-13,52000,1)
+           fine,1e6,2e-13,42000,0 fine,2e6,2e-13,42000,0 fine,3e6,2.5e-13,34000,0
+           fine,4e6,1.6e-13,52000,0)
 foreach(cs ${WCASES})
   string(REPLACE "," ";" c ${cs})
   list(GET c 0 col)
@@ -111,3 +111,35 @@ foreach(cs ${WCASES})
     set_tests_properties(${dname} ${tname} PROPERTIES DISABLED TRUE)
   endif()
 endforeach()
+
+# The drained wall on a rigid skeleton: diffusion out of the fine column (grains held
+# still, layered at the platen) against the Terzaghi series with M -> infinity, 1 mm layer
+# means within 1% of p0 at T = 0.05, 0.2, 0.5, for h_over_d 1.2 and 1.5, and on 2 ranks.
+# Measured with the drained-wall rows' first-moment terms (doc/fix_sp_porepressure.md,
+# Diffusion): 0.62/0.31/0.22% (1.2), 0.30/0.38/0.50% (1.5); without them 1.89/0.96/0.46%
+# and 2.95/1.50/0.74%: the platen drained as if it lay a quarter of a grain lower.
+foreach(hod 1.2 1.5)
+  string(REPLACE "." "" tag ${hod})
+  set(nps 1)
+  if(tag STREQUAL 12)
+    set(nps 1 2)
+  endif()
+  foreach(np ${nps})
+    set(name water_rigid_drain_h${tag})
+    if(np EQUAL 2)
+      set(name water_rigid_drain_h${tag}_np2)
+    endif()
+    poresp_deck_test(NAME ${name} DECK rigid_drain.in NP ${np} VARS hod=${hod}
+                     FILES materials_stiff.inc ${CASES}/pp_oedo_prep_fine/oedo.restart
+                     CHECK check_rigid_drain.py CHECK_ARGS 0.01)
+    set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED oedo_pack_fine)
+  endforeach()
+endforeach()
+set_tests_properties(water_rigid_drain_h12 water_rigid_drain_h12_np2 PROPERTIES FIXTURES_SETUP water_rigid_drain)
+# 2 ranks give the serial pressures to 1e-10 (relative to the largest)
+add_test(NAME water_rigid_drain_mpi_np2
+         COMMAND ${PORESP_PYTHON} ${PROJECT_SOURCE_DIR}/unittest/porepressure/compare_fields.py
+                 ${CASES}/water_rigid_drain_h12 final.txt 1e-10 f_pp[1]
+         WORKING_DIRECTORY ${CASES}/water_rigid_drain_h12_np2)
+set_tests_properties(water_rigid_drain_mpi_np2 PROPERTIES FIXTURES_REQUIRED water_rigid_drain
+                     ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
