@@ -143,3 +143,20 @@ add_test(NAME water_rigid_drain_mpi_np2
          WORKING_DIRECTORY ${CASES}/water_rigid_drain_h12_np2)
 set_tests_properties(water_rigid_drain_mpi_np2 PROPERTIES FIXTURES_REQUIRED water_rigid_drain
                      ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
+
+# Kozeny-Carman (issue 11, item 8) through the fine column after a drained load step
+# from sigma0 = 20 MPa, then held rigid: q = +4 MPa compacts it (n 0.05 -> 0.0448,
+# k/k0 = 0.713): the diffusivity fitted to the inflow within 5% of the law's (measured
+# +1.0%), profiles within 2% of p_w (0.83/0.48/0.33%); q = -4 MPa dilates it (n 0.0559, the
+# law 1.44 k0) against k_max = 1.25 k0, which binds (fitted 0.995). A constant permeability
+# would read +40% and -20%.
+foreach(cs law,4e6,1e-12 cap,-4e6,1.25e-14)
+  string(REPLACE "," ";" c ${cs})
+  list(GET c 0 tag)
+  list(GET c 1 q)
+  list(GET c 2 kmax)
+  poresp_deck_test(NAME water_kozeny_carman_${tag} DECK kc_drain.in VARS perm=1e-14 kmax=${kmax} q=${q}
+                   FILES materials_stiff.inc ${CASES}/pp_oedo_prep_fine/oedo.restart
+                   CHECK check_kc_drain.py CHECK_ARGS 1e-14 ${kmax} 0.05 0.02)
+  set_tests_properties(water_kozeny_carman_${tag} PROPERTIES FIXTURES_REQUIRED oedo_pack_fine)
+endforeach()
