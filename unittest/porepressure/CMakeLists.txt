@@ -193,6 +193,12 @@ foreach(v p1 m1 p10 m10 p1_frozen p1_np2 m10_frozen_np2)
                    CHECK check_uniform.py CHECK_ARGS ${dp} 1.2e-3)
   set_tests_properties(pp_uniform_${v} PROPERTIES FIXTURES_REQUIRED bigbox FIXTURES_SETUP pp_uniform_${v})
 endforeach()
+# surface_scale: a fixed traction scale (twice the automatic one) doubles every fluid force
+# of a uniform excess pressure (check_surface_scale.py; 1e-9)
+poresp_deck_test(NAME pp_surface_scale DECK box_surface_scale.in
+                 FILES ${EX}/terzaghi/materials.inc ${CASES}/pp_bigbox_prep/bigbox.restart
+                 CHECK check_surface_scale.py)
+set_tests_properties(pp_surface_scale PROPERTIES FIXTURES_REQUIRED bigbox)
 function(pp_compare_uniform name case ref)
   add_test(NAME ${name}
            COMMAND ${PORESP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py
