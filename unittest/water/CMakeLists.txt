@@ -160,3 +160,19 @@ foreach(cs law,4e6,1e-12 cap,-4e6,1.25e-14)
                    CHECK check_kc_drain.py CHECK_ARGS 1e-14 ${kmax} 0.05 0.02)
   set_tests_properties(water_kozeny_carman_${tag} PROPERTIES FIXTURES_REQUIRED oedo_pack_fine)
 endforeach()
+
+# Cavitation in a deck (issue 11, items 6 and 8): the sealed water box flooded at 1 MPa,
+# unloaded by 3 MPa past p_cav = 0, held, reloaded to 1 MPa above the start; 1 and 2 ranks
+# (check_cavitation.py). Measured: every grain with a cavity at p_cav (15994 grain-dumps),
+# the stored fluid 0.987-0.994 of the strain source, dp/deps -K_f/n +0.15% before and +0.84%
+# after the refill.
+foreach(np 1 2)
+  set(name water_cavitation)
+  if(np EQUAL 2)
+    set(name water_cavitation_np2)
+  endif()
+  poresp_deck_test(NAME ${name} DECK box_cavitation.in NP ${np}
+                   FILES materials_stiff.inc ${PP}/box_walls.inc ${CASES}/pp_box_prep/box.restart
+                   CHECK check_cavitation.py CHECK_ARGS 1e6 ${WKF} ${WN0})
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED box_pack)
+endforeach()
