@@ -152,6 +152,37 @@ inline std::string late_step_warning(const Params &P, double rho, double Ss_min,
   return msg;
 }
 
+// The kernel length at the fix's first init: h from the deck (h_abs, when h_over_d <= 0)
+// or h_over_d x the mean diameter of the group (sum_d / count over all ranks). error is
+// set when h_over_d finds no particle; warning when h is below 1.15 mean diameters, where
+// a kernel holds too few neighbours in a random pack and the surface detection mistakes
+// interior grains for surface ones (measured at h/d = 1.0).
+struct KernelLength {
+  double h = 0.0;
+  std::string error, warning;
+};
+inline KernelLength kernel_length(double h_over_d, double h_abs, double sum_d, double count)
+{
+  KernelLength k;
+  if (h_over_d > 0.0) {
+    if (count == 0.0) {
+      k.error = "Fix sp/porepressure: h_over_d needs particles in the fix group at the first run (or give h in "
+                "length units)";
+      return k;
+    }
+    k.h = h_over_d * sum_d / count;
+  } else {
+    k.h = h_abs;
+  }
+  if (count > 0.0 && k.h < 1.15 * sum_d / count) {
+    char msg[256];
+    snprintf(msg, sizeof(msg), "Fix sp/porepressure: h = %g is %.2f mean diameters; below 1.2 the surface "
+             "detection and the kernel sums are unreliable on a random pack", k.h, k.h * count / sum_d);
+    k.warning = msg;
+  }
+  return k;
+}
+
 // The undrained stability limit (P5) at init, from the lightest grain material (density
 // rho): the limit on dt x every, the log line, and the WARNING text when the deck's step
 // x every exceeds it ("" otherwise; mode drained adds no fluid stiffness).

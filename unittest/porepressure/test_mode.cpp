@@ -274,3 +274,18 @@ TEST(Mode, SceneLogDoublesAndWarnsOnce)
   ASSERT_TRUE(log.finish(P, up, p.comm, 200, 1e-8, w, 0.1, &line, &warn));  // 2x: a line
   EXPECT_TRUE(warn.empty()) << warn;                                         // warned already
 }
+
+// The kernel length at the first init (kernel_length): h_over_d x the mean diameter, or the
+// deck's h; no particles is an ERROR for h_over_d; below 1.15 mean diameters a WARNING.
+TEST(Mode, KernelLength)
+{
+  KernelLength k = kernel_length(1.2, 0.0, 2.0e-3 * 100, 100.0);  // 100 grains of 2 mm
+  EXPECT_NEAR(k.h, 2.4e-3, 1e-15);
+  EXPECT_TRUE(k.error.empty());
+  EXPECT_TRUE(k.warning.empty());
+  EXPECT_FALSE(kernel_length(1.2, 0.0, 0.0, 0.0).error.empty());
+  k = kernel_length(0.0, 2.1e-3, 2.0e-3 * 100, 100.0);  // h given: 1.05 d
+  EXPECT_EQ(k.h, 2.1e-3);
+  EXPECT_NE(k.warning.find("1.05 mean diameters"), std::string::npos) << k.warning;
+  EXPECT_TRUE(kernel_length(0.0, 2.1e-3, 0.0, 0.0).warning.empty());  // no grains yet: nothing to compare
+}

@@ -241,23 +241,11 @@ void FixSPPorePressure::init()
     for (int i = 0; i < atom->nlocal; ++i)
       if (atom->mask[i] & groupbit) { loc[0] += 2.0 * atom->radius[i]; loc[1] += 1.0; }
     MPI_Allreduce(loc, glob, 2, MPI_DOUBLE, MPI_SUM, world);
-    if (h_over_d_ > 0.0) {
-      if (glob[1] == 0.0)
-        fail("Fix sp/porepressure: h_over_d needs particles in the fix group at the first run "
-             "(or give h in length units)");
-      P_.h = h_over_d_ * glob[0] / glob[1];
-    } else {
-      P_.h = h_abs_;
-    }
+    const PoreSP::KernelLength k = PoreSP::kernel_length(h_over_d_, h_abs_, glob[0], glob[1]);
+    if (!k.error.empty()) fail(k.error.c_str());
+    P_.h = k.h;
     h_fixed_ = true;
-    // below h = 1.2 d a kernel holds too few neighbours in a random pack: the surface
-    // detection mistakes interior grains for surface ones (measured at h/d = 1.0)
-    if (glob[1] > 0.0 && P_.h < 1.15 * glob[0] / glob[1] && comm->me == 0) {
-      char msg[256];
-      snprintf(msg, sizeof(msg), "Fix sp/porepressure: h = %g is %.2f mean diameters; below 1.2 the surface "
-               "detection and the kernel sums are unreliable on a random pack", P_.h, P_.h * glob[1] / glob[0]);
-      error->warning(FLERR, std::string(msg));
-    }
+    if (!k.warning.empty() && comm->me == 0) error->warning(FLERR, k.warning);
   }
   core_.reset(new PoreSP::Update(P_));
   // Ghosts must reach 2h + skin: the core's candidate pairs are cut at the kernel
