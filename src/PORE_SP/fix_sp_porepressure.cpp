@@ -68,7 +68,7 @@ class PoreSPHostComm : public PoreSP::Comm {
 FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), h_abs_(0.0), h_over_d_(1.2), p_init_(),
       nevery_(1), h_fixed_(false), store_(NULL), last_update_(-1), host_lastcall_(-1), dt_fluid_(0.0),
-      rho_min_(1e300), late_warned_(false),
+      rho_min_(1e300),
       comm_data_(NULL), comm_width_(1), ff_lastcall_(-1), ff_n_(-1), t_fix_(0.0), t_run0_(0.0), nupd_run_(0),
       nrefresh0_(0), mixed_warned_(false)
 {
@@ -421,12 +421,9 @@ void FixSPPorePressure::post_run()
   log_line(PoreSP::run_time_lines(P_, *core_, nupd_run_, nrefresh0_, glob[0], glob[1], "LIGGGHTS").c_str());
   PoreSPHostComm c(this);
   // the undrained limit with the porosity the run left: a WARNING once (sp_scene.h)
-  if (!late_warned_ && rho_min_ < 1e300) {
-    const std::string w = PoreSP::late_step_warning(P_, rho_min_, core_->min_storage(frame(), store_, c),
-                                                    update->dt * nevery_, dt_fluid_, nevery_);
-    late_warned_ = !w.empty();
-    if (late_warned_ && comm->me == 0) error->warning(FLERR, w.c_str());
-  }
+  const std::string late = scene_.late_warning(P_, *core_, frame(), store_, c, rho_min_, update->dt * nevery_,
+                                               dt_fluid_, nevery_);
+  if (!late.empty() && comm->me == 0) error->warning(FLERR, late.c_str());
   // the scene line (sp_scene.h): Pi, t_d and the run time in t_d, B; a WARNING where a
   // cheaper mode models the scene as well, or the chosen limit mode does not fit it
   std::string line, warn;
@@ -435,7 +432,6 @@ void FixSPPorePressure::post_run()
     if (!warn.empty() && comm->me == 0) error->warning(FLERR, warn.c_str());
   }
 }
-
 
 // the walls' positions and contact (effective) stresses: total stress less the fluid's
 std::vector<PoreSP::WallSample> FixSPPorePressure::wall_samples()

@@ -87,7 +87,6 @@ class FixSPPorePressure : public Fix {
   bigint host_lastcall_;         // neighbor->lastcall at the last call of the core
   double dt_fluid_;              // undrained stability limit of the DEM step x every [s]
   double rho_min_;               // lightest grain material (the limit's density)
-  bool late_warned_;             // the limit with the run's porosity was exceeded (warned)
   // what pack_comm sends: rows of width comm_width_ of the core's array comm_data_
   double *comm_data_;
   int comm_width_;

@@ -235,8 +235,8 @@ inline std::string run_time_lines(const Params &P, const Update &core, long nupd
 }
 
 // What the fix keeps between runs for its scene line: the state at its first run, the
-// time spent since, and the WARNINGs given (each kind once). Decks that run in chunks get
-// a line whenever the time since the first run has doubled.
+// time spent since, and the WARNINGs given (each kind once, the late step limit too).
+// Decks that run in chunks get a line whenever the time since the first run has doubled.
 class SceneLog {
  public:
   // at each run's setup, after core.prepare (the core is new at each init)
@@ -276,9 +276,20 @@ class SceneLog {
     return true;
   }
 
+  // after each run (collective): the late step-limit WARNING (late_step_warning, with the
+  // smallest S_s the run left) the first time it applies, else ""; rho >= 1e300: no grains
+  std::string late_warning(const Params &P, const Update &core, const Frame &f, double *const *rows, Comm &c,
+                           double rho, double dt_every, double dt_init, int every)
+  {
+    if (late_warned_ || !(rho < 1e300)) return std::string();
+    const std::string w = late_step_warning(P, rho, core.min_storage(f, rows, c), dt_every, dt_init, every);
+    late_warned_ = !w.empty();
+    return w;
+  }
+
  private:
   double L_ = 0.0, tdiff0_ = 0.0, tdiff_all_ = 0.0, tfix_all_ = 0.0, shown_t_ = 0.0;
-  bool sealed_ = false;
+  bool sealed_ = false, late_warned_ = false;
   int warned_ = 0;  // 1 undrained, 2 drained, 4 a limit mode misfits
   long step0_ = -1;
   std::vector<WallSample> w0_;

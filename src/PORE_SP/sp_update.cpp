@@ -478,23 +478,22 @@ Status Update::diffuse(const Frame &f, double *const *rows, double dt, Comm &c)
   // so on the reference plane while frozen); they join the diagonal
   img_.clear();
   wmom_.clear();
-  const size_t nsw = f.walls.size();
-  std::vector<size_t> img_first;
-  for (size_t k = 0; k < f.drained_walls.size(); ++k) {
+  const size_t nsw = f.walls.size(), ndw = f.drained_walls.size();
+  auto plane = [&](size_t k) { return frozen_now_ ? frozen_.wall_ref_[nsw + k] : f.drained_walls[k].pos; };
+  std::vector<size_t> img_first(ndw + 1);
+  for (size_t k = 0; k < ndw; ++k) {
     const DrainedPlane &w = f.drained_walls[k];
-    const double pos = frozen_now_ ? frozen_.wall_ref_[nsw + k] : w.pos;
-    img_first.push_back(img_.size());
-    half_dirichlet_images(pairs, xs.data(), om.data(), kap.data(), ssd.data(), eta2_, kern_, w.axis, pos, w.value,
-                          img_);
+    img_first[k] = img_.size();
+    half_dirichlet_images(pairs, xs.data(), om.data(), kap.data(), ssd.data(), eta2_, kern_, w.axis, plane(k),
+                          w.value, img_);
   }
+  img_first[ndw] = img_.size();
   for (const ImageTerm &t : img_) diag[t.i] += t.c;
   // and their rows' first-moment terms (sp_sweeps.h), each plane with its own images
-  for (size_t k = 0; k < f.drained_walls.size(); ++k) {
+  for (size_t k = 0; k < ndw; ++k) {
     const DrainedPlane &w = f.drained_walls[k];
-    const double pos = frozen_now_ ? frozen_.wall_ref_[nsw + k] : w.pos;
-    const size_t e = (k + 1 < img_first.size()) ? img_first[k + 1] : img_.size();
-    half_wall_moments(pairs, xs.data(), om.data(), ssd.data(), img_.data() + img_first[k], e - img_first[k],
-                      diag.data(), w.axis, pos, w.value, 1e-3 * P_.h, wmom_);
+    half_wall_moments(pairs, xs.data(), om.data(), ssd.data(), img_.data() + img_first[k],
+                      img_first[k + 1] - img_first[k], diag.data(), w.axis, plane(k), w.value, 1e-3 * P_.h, wmom_);
   }
   for (const WallMomentTerm &t : wmom_)
     if (t.k > 0.0) diag[t.i] += t.k;

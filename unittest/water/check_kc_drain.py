@@ -14,6 +14,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import poresp_io as io  # noqa: E402
+from drain_series import max_layer_error, undrained_fraction  # noqa: E402
 
 k0, kmax, ctol, ptol = (float(a) for a in sys.argv[1:5])
 min_effect = float(sys.argv[5]) if len(sys.argv) > 5 else 0.2
@@ -31,11 +32,7 @@ assert abs(k / k0 - 1) >= min_effect, f"the law changes k by less than {min_effe
 
 
 def exact(depth, T):
-    s = np.zeros_like(depth)
-    for m in range(200):
-        a = (2 * m + 1) * math.pi
-        s += 4 / a * np.sin(a * depth / (2 * H)) * math.exp(-a * a * T / 4)
-    return pw * (1 - s)
+    return pw * (1 - undrained_fraction(depth, T, H))  # inflow from p_w into p = 0
 
 
 def T_of(f, cc):
@@ -50,12 +47,7 @@ for Tt in (0.05, 0.2, 0.5):
     assert abs(T - Tt) / Tt < 0.15, f"no dump near T = {Tt}; run longer"
     d = profiles[f]
     depth, p = H - d["z"], d["f_pp[1]"]
-    ex = exact(depth, T)
-    err = 0.0
-    for lo in np.arange(0.0, H, 1e-3):
-        sel = (depth >= lo) & (depth < lo + 1e-3)
-        if sel.sum() >= 10:
-            err = max(err, abs(p[sel].mean() - ex[sel].mean()) / pw)
+    err = max_layer_error(depth, p, exact(depth, T), H) / pw
     print(f"T = {T:.3f}: max layer error {100 * err:.2f}% of p_w")
     ok &= err <= ptol
 fit = [f for f in files if 0.05 <= T_of(f, c) <= 0.5]

@@ -3,14 +3,12 @@ against the Terzaghi series with M -> infinity, c = kappa / S_s, S_s = n / K_f, 
 p_init = 1 MPa with p = 0 on the porous platen's plane and no flow through the base.
 usage: check_rigid_drain.py TOL key=value (perm, Kf, n, mu, p0; the deck's defaults)
 Asserts the largest layer error at T = 0.05, 0.2, 0.5 within TOL of p0."""
-import math
 import os
 import sys
 
-import numpy as np
-
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import poresp_io as io  # noqa: E402
+from drain_series import max_layer_error, undrained_fraction  # noqa: E402
 
 tol = float(sys.argv[1])
 kv = dict(a.split("=", 1) for a in sys.argv[2:])
@@ -24,14 +22,6 @@ c = perm / mu / (n / Kf)
 step0 = int(t["Step"][0])
 
 
-def exact(depth, T):
-    s = np.zeros_like(depth)
-    for m in range(200):
-        a = (2 * m + 1) * math.pi
-        s += 4 * p0 / a * np.sin(a * depth / (2 * H)) * math.exp(-a * a * T / 4)
-    return s
-
-
 steps = [int(s) for s in t["Step"] if s > step0 and os.path.exists(f"prof.{int(s)}.txt")]
 ok = True
 for Tt in (0.05, 0.2, 0.5):
@@ -40,12 +30,7 @@ for Tt in (0.05, 0.2, 0.5):
     assert abs(T - Tt) / Tt < 0.1, f"no dump near T = {Tt}"
     d = io.dump(f"prof.{st}.txt")
     depth, p = H - d["z"], d["f_pp[1]"]
-    ex = exact(depth, T)
-    err = 0.0
-    for lo in np.arange(0.0, H, 1e-3):
-        sel = (depth >= lo) & (depth < lo + 1e-3)
-        if sel.sum() >= 10:
-            err = max(err, abs(p[sel].mean() - ex[sel].mean()) / p0)
+    err = max_layer_error(depth, p, p0 * undrained_fraction(depth, T, H), H) / p0
     print(f"T = {T:.3f}: max layer error {100 * err:.2f}% of p0 (H = {1e3 * H:.2f} mm, c = {c:.4g} m^2/s)")
     ok &= err <= tol
 assert ok, f"drained-wall diffusion off the series by more than {100 * tol:g}% of p0"
