@@ -50,28 +50,35 @@ set(RP ${CASES}/specimen_make_rigprism)
 set(RD ${CASES}/specimen_make_rigdisc)
 set(EX ${PROJECT_SOURCE_DIR}/examples)
 
-# quasi-static E, nu of the rig prism (the independent reference of the UCS rig's E50, nu50)
+# specimen_make_ucsprism: the UCS prism 7 x 7 x 14 mm, r in [0.30, 0.50] mm, seed 3 (~1350
+# grains, ~9 across). On the 5 mm rig prism (~5 grains across) the first bonds break at 51% of
+# the peak, at the edge under the top platen, and the edge spalls: E50 -8%, nu50 +0.05 against
+# the quasi-static values even with gauges that exclude the spalled grains (between 10 and 40%
+# of the peak the same rig gives E +0.2%, nu -0.003), so E50 and nu50 (40-60% of the peak, ISRM)
+# measure cracking there, not elasticity. doc/validation_bond_gran.md section 2.
+add_test(NAME specimen_make_ucsprism
+         COMMAND ${CMAKE_COMMAND} -E env LIGGGHTS=$<TARGET_FILE:liggghts-poresp>
+                 ${PORESP_PYTHON} ${MAKE_SPECIMEN} ${CASES}/specimen_make_ucsprism/prism.data
+                 --packing random --shape prism --width 0.007 --height 0.014 --rmax 0.0005 --seed 3)
+set_tests_properties(specimen_make_ucsprism PROPERTIES TIMEOUT 300 FIXTURES_SETUP ucs_prism)
+set(UP ${CASES}/specimen_make_ucsprism)
+# quasi-static E, nu of the UCS prism (the independent reference of the UCS rig's E50, nu50)
 poresp_deck_test(NAME rig_elastic DECK ${SPEC_DIR}/elastic.in NP 1 CHECK check_elastic.py
-                 VARS data=${RP}/prism.data spec=${RP}/prism_spec.in axis=3 CHECK_ARGS one qs TIMEOUT 300)
-set_tests_properties(rig_elastic PROPERTIES FIXTURES_REQUIRED rig_prism FIXTURES_SETUP rig_qs)
+                 VARS data=${UP}/prism.data spec=${UP}/prism_spec.in axis=3 CHECK_ARGS one qs TIMEOUT 300)
+set_tests_properties(rig_elastic PROPERTIES FIXTURES_REQUIRED ucs_prism FIXTURES_SETUP rig_qs)
 # UCS at the default strain rate: post-peak drop, I < 1e-4, E50 within 5% and nu50 within 0.03
-# of the quasi-static values
+# of the quasi-static values. The gauges count only the grains still bonded to the specimen
+# (fix bond/gran/cluster): grains that spall off fly at metres per second and, kept in the
+# band means, gave nu50 3.7 and E50 +17% on the 5 mm prism.
 poresp_deck_test(NAME rig_ucs DECK ${EX}/ucs/ucs.in NP 1 CHECK check_rigs.py
-                 VARS data=${RP}/prism.data spec=${RP}/prism_spec.in CHECK_ARGS ucs ${CASES}/rig_elastic
+                 VARS data=${UP}/prism.data spec=${UP}/prism_spec.in CHECK_ARGS ucs ${CASES}/rig_elastic
                  TIMEOUT 300)
-set_tests_properties(rig_ucs PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_qs" FIXTURES_SETUP rig_ucs)
-# DISABLED (open defect, doc/validation_bond_gran.md): with the objective contact springs of
-# pair bond/gran the generator's seed-3 prism has 459 grains (456 before), and its UCS run's
-# strain gauges jump at 55% of the peak (axial 1.1e-3 -> 2.5e-3, lateral -1.8e-4 -> -1.0e-2):
-# E50 +17% against the quasi-static E, nu50 3.69. The gauge (band means) needs to be made
-# robust to loose grains before this and rig_ucs_halfrate can assert again.
-set_tests_properties(rig_ucs PROPERTIES DISABLED TRUE)
+set_tests_properties(rig_ucs PROPERTIES FIXTURES_REQUIRED "ucs_prism;rig_qs" FIXTURES_SETUP rig_ucs)
 # rate convergence: half the platen speed changes the UCS and E50 by less than 2%
 poresp_deck_test(NAME rig_ucs_halfrate DECK ${EX}/ucs/ucs.in NP 1 CHECK check_rigs.py
-                 VARS data=${RP}/prism.data spec=${RP}/prism_spec.in erate=1.0
+                 VARS data=${UP}/prism.data spec=${UP}/prism_spec.in erate=1.0
                  CHECK_ARGS same ${CASES}/rig_ucs 0.02 E TIMEOUT 300)
-set_tests_properties(rig_ucs_halfrate PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_ucs")
-set_tests_properties(rig_ucs_halfrate PROPERTIES DISABLED TRUE)  # needs rig_ucs (above)
+set_tests_properties(rig_ucs_halfrate PROPERTIES FIXTURES_REQUIRED "ucs_prism;rig_ucs")
 # Brazilian at the default strain rate: post-peak drop, I < 1e-4, a central split
 poresp_deck_test(NAME rig_bts DECK ${EX}/brazilian/brazilian.in NP 1 CHECK check_rigs.py
                  VARS data=${RD}/disc.data spec=${RD}/disc_spec.in CHECK_ARGS bts TIMEOUT 300)
@@ -81,9 +88,8 @@ poresp_deck_test(NAME rig_bts_np2 DECK ${EX}/brazilian/brazilian.in NP 2 CHECK c
                  VARS data=${RD}/disc.data spec=${RD}/disc_spec.in CHECK_ARGS same ${CASES}/rig_bts 0.01
                  TIMEOUT 300)
 set_tests_properties(rig_bts_np2 PROPERTIES FIXTURES_REQUIRED "rig_disc;rig_bts")
-# triaxial at three confinements (sigma3 held within 2%), then the Mohr-Coulomb fit of the peak
-# envelope: phi in [20, 50] deg and a relative rms residual <= 3% (a bonded-particle envelope
-# is slightly concave; a confinement that is not applied gives a flat or scattered envelope)
+# triaxial at three confinements on the rig prism: sigma3 held within 2% (the envelope is fitted
+# on the UCS prism, rig_envelope below; these are the dry references of the saturated rigs)
 foreach(s3 2e6 5e6 1e7)
   poresp_deck_test(NAME rig_triax_${s3} DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
                    VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=${s3}
@@ -185,17 +191,27 @@ poresp_deck_test(NAME rig_compaction_sealed DECK ${EX}/triaxial/triaxial.in NP 1
                  VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 p0=5e6 fluid=${EX}/triaxial/sealed.inc
                  CHECK_ARGS compaction 5e6 ${CASES}/rig_mode_drained 0.2 TIMEOUT 600)
 set_tests_properties(rig_compaction_sealed PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_mode_drained")
+# the envelope on the UCS prism: triaxial at the same three confinements (sigma3 held within
+# 2%), then the Mohr-Coulomb fit of the peaks: phi in [20, 50] deg and a relative rms residual
+# <= 3% (a bonded-particle envelope is slightly concave; a confinement that is not applied
+# gives a flat or scattered envelope). On the 5 mm rig prism (rig_triax_* above) the three
+# peaks fit with a residual of 0.0332 (c 7.1 MPa, phi 31.0 deg): the peak of a prism five
+# grains across scatters more than that between confinements.
+foreach(s3 2e6 5e6 1e7)
+  poresp_deck_test(NAME rig_triax_ucsprism_${s3} DECK ${EX}/triaxial/triaxial.in NP 1 CHECK check_rigs.py
+                   VARS data=${UP}/prism.data spec=${UP}/prism_spec.in sig3=${s3}
+                   CHECK_ARGS triax ${s3} TIMEOUT 300)
+  set_tests_properties(rig_triax_ucsprism_${s3} PROPERTIES FIXTURES_REQUIRED ucs_prism
+                       FIXTURES_SETUP rig_triax_ucsprism)
+endforeach()
 add_test(NAME rig_envelope
          COMMAND ${PORESP_PYTHON} ${EX}/triaxial/envelope.py
-                 --triax ${CASES}/rig_triax_2e6 ${CASES}/rig_triax_5e6 ${CASES}/rig_triax_1e7
+                 --triax ${CASES}/rig_triax_ucsprism_2e6 ${CASES}/rig_triax_ucsprism_5e6
+                         ${CASES}/rig_triax_ucsprism_1e7
                  --png ${CASES}/rig_envelope.png --out ${CASES}/rig_envelope.txt
                  --check-phi 20 50 --check-resid 0.03)
-set_tests_properties(rig_envelope PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_triax"
-                     DEPENDS "rig_triax_2e6;rig_triax_5e6;rig_triax_1e7")
-# DISABLED: on the seed-3 prism regenerated with the objective contact springs (459 grains)
-# the three peaks fit Mohr-Coulomb with a relative rms residual of 0.0332 (c 7.1 MPa, phi 31.0
-# deg), above the 0.03 asserted; the fit is still printed by the triaxial example.
-set_tests_properties(rig_envelope PROPERTIES DISABLED TRUE)
+set_tests_properties(rig_envelope PROPERTIES FIXTURES_REQUIRED "ucs_prism;rig_triax_ucsprism"
+                     DEPENDS "rig_triax_ucsprism_2e6;rig_triax_ucsprism_5e6;rig_triax_ucsprism_1e7")
 # one step of tools/calibrate_bonds.py: misses named, and the parameters written are those run
 add_test(NAME calibrate_step
          COMMAND ${CMAKE_COMMAND} -E env LIGGGHTS=$<TARGET_FILE:liggghts-poresp>
@@ -227,35 +243,35 @@ set_tests_properties(specimen_porosity_2d PROPERTIES FIXTURES_REQUIRED spec_2d)
 # (static, no simulation); the README states the reached strengths
 add_test(NAME potentials_files
          COMMAND ${PORESP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_potentials.py ${PROJECT_SOURCE_DIR}/potentials)
-# For each rock: the quasi-static E, nu of the 456-grain rig prism with the potential, then the
-# UCS rig at the default strain rate: the peak within a stated tolerance of the UCS the
-# calibration reached on the 2043-grain standard prism (the small prism's peak differs by size
-# and by the peak's scatter), the post-peak drop, I < 1e-4, and E50 within 10% of the
-# quasi-static E of the same prism (quasi-static loading). Figures: doc/validation_bond_gran.md.
+# For each rock: the quasi-static E, nu of the UCS prism (7 x 7 x 14 mm, ~1350 grains) with the
+# potential, then the UCS rig at the default strain rate: the peak within a stated tolerance of
+# the UCS the calibration reached on the 2043-grain standard prism (the smaller prism's peak
+# differs by size and by the peak's scatter), the post-peak drop, I < 1e-4, and E50 within 10%
+# of the quasi-static E of the same prism (quasi-static loading). On the 5 mm rig prism the
+# granite's first bonds broke at 59% of its peak and an edge under the top platen spalled
+# inside the E50 window (E50 -17% with the gauges that exclude the spalled grains, -97% with
+# those that did not). Figures: doc/validation_bond_gran.md.
 set(POT ${PROJECT_SOURCE_DIR}/potentials)
 foreach(rock granite berea)
   if(rock STREQUAL granite)
     set(potfile ${POT}/lac_du_bonnet_granite.bondgran)
     set(ucs_tol 0.20)
+    set(ucs_timeout 900)  # time step 8.6e-9 s: 376 s on a core at load average 8
   else()
     set(potfile ${POT}/berea_sandstone.bondgran)
     set(ucs_tol 0.20)
+    set(ucs_timeout 600)
   endif()
   poresp_deck_test(NAME rig_elastic_${rock} DECK ${SPEC_DIR}/elastic.in NP 1 CHECK check_elastic.py
-                   VARS data=${RP}/prism.data spec=${RP}/prism_spec.in axis=3 potential=${potfile}
+                   VARS data=${UP}/prism.data spec=${UP}/prism_spec.in axis=3 potential=${potfile}
                    s1=1e6 s2=3e6 CHECK_ARGS one ${rock} TIMEOUT 300)
-  set_tests_properties(rig_elastic_${rock} PROPERTIES FIXTURES_REQUIRED rig_prism
+  set_tests_properties(rig_elastic_${rock} PROPERTIES FIXTURES_REQUIRED ucs_prism
                        FIXTURES_SETUP rig_qs_${rock})
   poresp_deck_test(NAME rig_ucs_${rock} DECK ${EX}/ucs/ucs.in NP 1 CHECK check_rigs.py
-                   VARS data=${RP}/prism.data spec=${RP}/prism_spec.in potential=${potfile}
+                   VARS data=${UP}/prism.data spec=${UP}/prism_spec.in potential=${potfile}
                    CHECK_ARGS calibrated ${potfile} ${ucs_tol} ${CASES}/rig_elastic_${rock} 0.10
-                   TIMEOUT 600)
-  set_tests_properties(rig_ucs_${rock} PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_qs_${rock}")
-  if(rock STREQUAL granite)
-    # DISABLED: the same gauge jump as rig_ucs (above) after the bond-code merge: UCS +4.5% of the
-    # calibrated value (within 20%), but E50 1.8 GPa against the quasi-static 58.7 GPa, nu50 3.26
-    set_tests_properties(rig_ucs_${rock} PROPERTIES DISABLED TRUE)
-  endif()
+                   TIMEOUT ${ucs_timeout})
+  set_tests_properties(rig_ucs_${rock} PROPERTIES FIXTURES_REQUIRED "ucs_prism;rig_qs_${rock}")
 endforeach()
 # isotropy of the calibrated granite (kratio 7.8, the softest shear springs of the two rocks) on
 # the 8 mm random cube: E along x, y, z within 10% of each other. Measured 7.4% (64.4, 59.8,
