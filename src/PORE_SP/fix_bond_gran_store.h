@@ -20,18 +20,11 @@ FixStyle(bond/gran/store,FixBondGranStore)
 
 #include "fix.h"
 #include "bond_gran_cracks.h"
+#include "bond_gran_deck.h"
 
 namespace LAMMPS_NS {
 
-// Per-atom layout of the store (doubles): header, then bond slots, then contact slots.
-namespace BondGranLayout {
-enum Header { H_NB = 0, H_NC, H_BROKEN_T, H_BROKEN_S, H_SIZE };
-// bond slot: partner tag, L0, Fs[3], Mt, Mb[3], N[3] (unit normal of the last step, the
-// frame Fs and Mb are stored in; all in the tag-ordered frame, acting on the higher tag)
-enum BondSlot { B_TAG = 0, B_L0, B_FS, B_MT = B_FS + 3, B_MB, B_N = B_MB + 3, B_SIZE = B_N + 3 };
-// contact slot: partner tag, shear spring[3]
-enum ContactSlot { C_TAG = 0, C_SHEAR, C_SIZE = C_SHEAR + 3 };
-}  // namespace BondGranLayout
+// Per-atom layout of the store: BondGranLayout in bond_gran_deck.h (shared by both hosts)
 
 class FixBondGranStore : public Fix {
  public:

@@ -2,7 +2,7 @@
    See pair_bond_gran.h for where the state lives and doc/pair_bond_gran.md. */
 
 #include "pair_bond_gran.h"
-#include "sp_args.h"
+#include "bond_gran_deck.h"
 
 #include <mpi.h>
 #include <algorithm>
@@ -28,7 +28,6 @@ using namespace BondGranLayout;
 
 namespace {
 const char *STORE_ID = "bond_gran_store";
-const double PI = 3.14159265358979323846;
 }  // namespace
 
 /* ======================================================================
@@ -65,118 +64,35 @@ void PairBondGran::allocate()
   coeffs_.assign((ntypes_ + 1) * (ntypes_ + 1), Coeff());
 }
 
-double PairBondGran::number(const char *kw, const char *val)
-{
-  double v = 0.0;
-  if (!PoreSP::parse_number(val, v)) {
-    char msg[256];
-    snprintf(msg, sizeof(msg), "Pair bond/gran: keyword '%s' needs a number, got '%s'", kw, val);
-    error->all(FLERR, msg);
-  }
-  return v;
-}
-
-// pair_style bond/gran [bond_create first|none|N|file F] [bond_tol t] [maxbond n] [maxcontact n]
-//                      [break_file f] [break_vtk prefix N|none] [bond_write f|none] [seed s]
-//                      [simd auto|off]
+// pair_style keywords: parsed by BondGran::parse_pair_settings (bond_gran_deck.h, the same
+// on both hosts); a re-issued pair_style keeps the values it does not name.
 void PairBondGran::settings(int narg, char **arg)
 {
-  char msg[600];
-  bond_file_in_.clear();
-  bond_file_out_.clear();
-  event_file_.clear();
-  vtk_prefix_.clear();
-  vtk_every_ = 0;
-  auto need_values = [&](int iarg, int n) {
-    if (iarg + n >= narg) {
-      snprintf(msg, sizeof(msg), "Pair bond/gran: keyword '%s' needs %s", arg[iarg],
-               n == 1 ? "a value" : "two values");
-      error->all(FLERR, msg);
-    }
-  };
-  for (int iarg = 0; iarg < narg; iarg += 2) {
-    const char *kw = arg[iarg];
-    need_values(iarg, 1);
-    const char *val = arg[iarg + 1];
-    if (strcmp(kw, "bond_create") == 0) {
-      if (strcmp(val, "first") == 0)
-        create_step_ = -1;
-      else if (strcmp(val, "none") == 0)
-        create_step_ = -2;
-      else if (strcmp(val, "file") == 0) {
-        if (iarg + 2 >= narg) error->all(FLERR, "Pair bond/gran: bond_create file needs a file name");
-        create_step_ = -1;
-        bond_file_in_ = arg[iarg + 2];
-        ++iarg;
-      } else {
-        double s = -1.0;
-        if (!PoreSP::parse_number(val, s) || s < 0 || s != std::floor(s)) {
-          snprintf(msg, sizeof(msg), "Pair bond/gran: bond_create must be first, none, file F or a step >= 0, got '%s'",
-                   val);
-          error->all(FLERR, msg);
-        }
-        create_step_ = static_cast<bigint>(s);
-      }
-    } else if (strcmp(kw, "bond_tol") == 0) {
-      bond_tol_ = number(kw, val);
-      if (bond_tol_ < 0.0) {
-        snprintf(msg, sizeof(msg), "Pair bond/gran: bond_tol must be >= 0, got '%s'", val);
-        error->all(FLERR, msg);
-      }
-    } else if (strcmp(kw, "maxbond") == 0 || strcmp(kw, "maxcontact") == 0) {
-      const double v = number(kw, val);
-      if (v < 1 || v != std::floor(v) || v > 1000) {
-        snprintf(msg, sizeof(msg), "Pair bond/gran: %s must be an integer in [1,1000], got '%s'", kw, val);
-        error->all(FLERR, msg);
-      }
-      (strcmp(kw, "maxbond") == 0 ? maxbond_ : maxcontact_) = static_cast<int>(v);
-    } else if (strcmp(kw, "break_file") == 0) {
-      event_file_ = val;
-    } else if (strcmp(kw, "break_vtk") == 0) {
-      if (strcmp(val, "none") == 0) continue;  // break_vtk none: no VTK files (the default)
-      need_values(iarg, 2);
-      vtk_prefix_ = val;
-      const double v = number(kw, arg[iarg + 2]);
-      if (v < 1 || v != std::floor(v)) {
-        snprintf(msg, sizeof(msg), "Pair bond/gran: break_vtk interval must be an integer >= 1, got '%s'", arg[iarg + 2]);
-        error->all(FLERR, msg);
-      }
-      vtk_every_ = static_cast<int>(v);
-      ++iarg;
-    } else if (strcmp(kw, "bond_write") == 0) {
-      if (strcmp(val, "none") != 0) bond_file_out_ = val;
-    } else if (strcmp(kw, "simd") == 0) {
-      if (strcmp(val, "auto") == 0)
-        simd_ = 1;
-      else if (strcmp(val, "off") == 0)
-        simd_ = 0;
-      else {
-        snprintf(msg, sizeof(msg), "Pair bond/gran: simd must be auto or off, got '%s'", val);
-        error->all(FLERR, msg);
-      }
-    } else if (strcmp(kw, "seed") == 0) {
-      const double v = number(kw, val);
-      if (v < 0 || v != std::floor(v) || v > 9.0e15) {
-        snprintf(msg, sizeof(msg), "Pair bond/gran: seed must be an integer >= 0, got '%s'", val);
-        error->all(FLERR, msg);
-      }
-      seed_ = static_cast<long long>(v);
-    } else {
-      snprintf(msg, sizeof(msg), "Pair bond/gran: unknown keyword '%s'", kw);
-      error->all(FLERR, msg);
-    }
-  }
+  BondGran::PairSettings s;
+  s.bond_tol = bond_tol_;
+  s.create_step = create_step_;
+  s.maxbond = maxbond_;
+  s.maxcontact = maxcontact_;
+  s.seed = seed_;
+  s.simd = simd_;
+  const std::string err = BondGran::parse_pair_settings(narg, arg, s);
+  if (!err.empty()) error->all(FLERR, err.c_str());
+  bond_tol_ = s.bond_tol;
+  create_step_ = static_cast<bigint>(s.create_step);
+  maxbond_ = s.maxbond;
+  maxcontact_ = s.maxcontact;
+  event_file_ = s.event_file;
+  vtk_prefix_ = s.vtk_prefix;
+  vtk_every_ = s.vtk_every;
+  bond_file_in_ = s.bond_file_in;
+  bond_file_out_ = s.bond_file_out;
+  seed_ = s.seed;
+  simd_ = s.simd;
   attach_store();
   store_->set_outputs(event_file_, vtk_prefix_, vtk_every_);
 }
 
-/* pair_coeff I J keyword value ...
-   contact: model hertz|linear (hertz), E [Pa], nu, kn [N/m], kt [N/m] (linear), e, mu,
-            mu_r (0: no rolling resistance; unbonded contacts)
-   bond:    bond parallel|brittle|none (parallel), lambda (1), kn_b [Pa/m] | Eb [Pa],
-            ks_b [Pa/m] | kratio, sigma_t [Pa], coh [Pa], phi [deg], damp_b (0),
-            strength none|normal|weibull (none), sigma_t_sd [Pa], coh_sd [Pa] (normal),
-            weibull_m (weibull) */
+// pair_coeff I J keyword value ... (BondGran::parse_pair_coeff, bond_gran_deck.h)
 void PairBondGran::coeff(int narg, char **arg)
 {
   if (narg < 2) error->all(FLERR, "Pair bond/gran: pair_coeff needs I J and keywords");
@@ -184,153 +100,9 @@ void PairBondGran::coeff(int narg, char **arg)
   int ilo, ihi, jlo, jhi;
   force->bounds(arg[0], atom->ntypes, ilo, ihi);
   force->bounds(arg[1], atom->ntypes, jlo, jhi);
-  char msg[300];
-
-  const double UNSET = -1.0;
-  int model = BondGran::HERTZ, bmode = BondGran::BOND_PARALLEL, dist = BondGran::DIST_NONE;
-  double E = UNSET, nu = UNSET, kn = UNSET, kt = UNSET, e = UNSET, mu = UNSET, mu_r = 0.0;
-  double lambda = 1.0, knb = UNSET, Eb = UNSET, ksb = UNSET, kratio = UNSET, st = UNSET, coh = UNSET,
-         phi = UNSET, damp = 0.0, sd_t = UNSET, sd_c = UNSET, wm = UNSET;
-  struct Num { const char *kw; double *dst; double lo; bool open_lo; };
-  const Num nums[] = {{"E", &E, 0, true},        {"nu", &nu, -1, true},       {"kn", &kn, 0, true},
-                      {"kt", &kt, 0, false},     {"e", &e, 0, true},          {"mu", &mu, 0, false},
-                      {"lambda", &lambda, 0, true}, {"kn_b", &knb, 0, true},  {"Eb", &Eb, 0, true},
-                      {"ks_b", &ksb, 0, true},   {"kratio", &kratio, 0, true}, {"sigma_t", &st, 0, true},
-                      {"coh", &coh, 0, true},    {"phi", &phi, 0, false},     {"damp_b", &damp, 0, false},
-                      {"mu_r", &mu_r, 0, false}, {"sigma_t_sd", &sd_t, 0, false}, {"coh_sd", &sd_c, 0, false},
-                      {"weibull_m", &wm, 0, true}};
-  for (int iarg = 2; iarg < narg; iarg += 2) {
-    const char *kw = arg[iarg];
-    if (iarg + 1 >= narg) {
-      snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff keyword '%s' needs a value", kw);
-      error->all(FLERR, msg);
-    }
-    const char *val = arg[iarg + 1];
-    if (strcmp(kw, "model") == 0) {
-      if (strcmp(val, "hertz") == 0) model = BondGran::HERTZ;
-      else if (strcmp(val, "linear") == 0) model = BondGran::LINEAR;
-      else {
-        snprintf(msg, sizeof(msg), "Pair bond/gran: model must be hertz or linear, got '%s'", val);
-        error->all(FLERR, msg);
-      }
-      continue;
-    }
-    if (strcmp(kw, "strength") == 0) {
-      if (strcmp(val, "none") == 0) dist = BondGran::DIST_NONE;
-      else if (strcmp(val, "normal") == 0) dist = BondGran::DIST_NORMAL;
-      else if (strcmp(val, "weibull") == 0) dist = BondGran::DIST_WEIBULL;
-      else {
-        snprintf(msg, sizeof(msg), "Pair bond/gran: strength must be none, normal or weibull, got '%s'", val);
-        error->all(FLERR, msg);
-      }
-      continue;
-    }
-    if (strcmp(kw, "bond") == 0) {
-      if (strcmp(val, "parallel") == 0) bmode = BondGran::BOND_PARALLEL;
-      else if (strcmp(val, "brittle") == 0) bmode = BondGran::BOND_BRITTLE;
-      else if (strcmp(val, "none") == 0) bmode = BondGran::BOND_NONE;
-      else {
-        snprintf(msg, sizeof(msg), "Pair bond/gran: bond must be parallel, brittle or none, got '%s'", val);
-        error->all(FLERR, msg);
-      }
-      continue;
-    }
-    bool found = false;
-    for (const Num &nm : nums)
-      if (strcmp(kw, nm.kw) == 0) {
-        const double v = number(kw, val);
-        if (v < nm.lo || (nm.open_lo && v == nm.lo)) {
-          snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff %s must be %s %g, got '%s'", kw,
-                   nm.open_lo ? ">" : ">=", nm.lo, val);
-          error->all(FLERR, msg);
-        }
-        *nm.dst = v;
-        found = true;
-      }
-    if (!found) {
-      snprintf(msg, sizeof(msg), "Pair bond/gran: unknown pair_coeff keyword '%s'", kw);
-      error->all(FLERR, msg);
-    }
-  }
-  auto need = [&](double v, const char *kw, const char *why) {
-    if (v == UNSET) {
-      snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff %s %s needs '%s'", arg[0], arg[1], kw);
-      (void)why;
-      error->all(FLERR, msg);
-    }
-  };
   Coeff c;
-  c.E = E;
-  c.nu = nu;
-  c.e = e;
-  need(e, "e", "restitution");
-  need(mu, "mu", "friction");
-  if (e > 1.0) {
-    snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff e must be in (0,1], got %g", e);
-    error->all(FLERR, msg);
-  }
-  c.contact.model = model;
-  c.contact.beta = BondGran::beta_from_restitution(e);
-  c.contact.mu = mu;
-  c.contact.mu_r = mu_r;
-  c.contact.Ystar = c.contact.Gstar = c.contact.kn = c.contact.kt = 0.0;
-  if (model == BondGran::HERTZ) {
-    need(E, "E", "");
-    need(nu, "nu", "");
-    if (nu >= 0.5) {
-      snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff nu must be < 0.5, got %g", nu);
-      error->all(FLERR, msg);
-    }
-    c.contact.Ystar = BondGran::ystar(E, nu);
-    c.contact.Gstar = BondGran::gstar(E, nu);
-  } else {
-    need(kn, "kn", "");
-    need(kt, "kt", "");
-    c.contact.kn = kn;
-    c.contact.kt = kt;
-  }
-  BondGran::contact_prepare(c.contact);
-  c.bond.mode = bmode;
-  c.bond.lambda = lambda;
-  c.bond.kn = knb > 0 ? knb : -1.0;
-  c.bond.Eb = Eb > 0 ? Eb : 0.0;
-  c.bond.ks = ksb > 0 ? ksb : -1.0;
-  c.bond.kratio = kratio > 0 ? kratio : 0.0;
-  c.bond.damp = damp;
-  c.bond.sigma_t = c.bond.coh = c.bond.tanphi = 0.0;
-  if (bmode != BondGran::BOND_NONE) {
-    if (knb == UNSET && Eb == UNSET)
-      error->all(FLERR, "Pair bond/gran: a bonded pair_coeff needs 'kn_b' or 'Eb'");
-    if (knb != UNSET && Eb != UNSET)
-      error->all(FLERR, "Pair bond/gran: give either 'kn_b' or 'Eb', not both");
-    if (ksb == UNSET && kratio == UNSET)
-      error->all(FLERR, "Pair bond/gran: a bonded pair_coeff needs 'ks_b' or 'kratio'");
-    if (ksb != UNSET && kratio != UNSET)
-      error->all(FLERR, "Pair bond/gran: give either 'ks_b' or 'kratio', not both");
-    need(st, "sigma_t", "");
-    need(coh, "coh", "");
-    need(phi, "phi", "");
-    if (phi >= 90.0) {
-      snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff phi must be in [0,90) degrees, got %g", phi);
-      error->all(FLERR, msg);
-    }
-    c.bond.sigma_t = st;
-    c.bond.coh = coh;
-    c.bond.tanphi = std::tan(phi * PI / 180.0);
-  }
-  // strength scatter: each keyword only with its distribution
-  if ((sd_t != UNSET || sd_c != UNSET) && dist != BondGran::DIST_NORMAL)
-    error->all(FLERR, "Pair bond/gran: pair_coeff 'sigma_t_sd' and 'coh_sd' need 'strength normal'");
-  if (wm != UNSET && dist != BondGran::DIST_WEIBULL)
-    error->all(FLERR, "Pair bond/gran: pair_coeff 'weibull_m' needs 'strength weibull'");
-  if (dist == BondGran::DIST_NORMAL && sd_t == UNSET && sd_c == UNSET)
-    error->all(FLERR, "Pair bond/gran: pair_coeff strength normal needs 'sigma_t_sd' and/or 'coh_sd'");
-  if (dist == BondGran::DIST_WEIBULL && wm == UNSET)
-    error->all(FLERR, "Pair bond/gran: pair_coeff strength weibull needs 'weibull_m'");
-  c.bond.dist = (bmode == BondGran::BOND_NONE) ? BondGran::DIST_NONE : dist;
-  c.bond.sd_t = sd_t == UNSET ? 0.0 : sd_t;
-  c.bond.sd_c = sd_c == UNSET ? 0.0 : sd_c;
-  c.bond.weibull_m = wm == UNSET ? 0.0 : wm;
+  const std::string err = BondGran::parse_pair_coeff(narg, arg, c);
+  if (!err.empty()) error->all(FLERR, err.c_str());
   int count = 0;
   for (int i = ilo; i <= ihi; ++i)
     for (int j = (jlo > i ? jlo : i); j <= jhi; ++j) {
@@ -907,69 +679,16 @@ void PairBondGran::record_break(const BondRec &r, const BondGran::Kinematics &k,
 // its owned atoms; each bond must find both of its atoms.
 void PairBondGran::read_bond_file()
 {
-  const int NCOL = 13;
-  std::vector<double> rows;  // NCOL per bond; the number of columns read in slot 2 < 0 marks "missing"
+  const int NCOL = BondGran::BOND_FILE_NCOL;
+  std::vector<double> rows;  // NCOL per bond; L0 (slot 2) < 0 marks "missing"
   char msg[1200];
   int nbad = 0;
   if (comm->me == 0) {
-    FILE *fp = fopen(bond_file_in_.c_str(), "r");
-    if (!fp) {
-      snprintf(msg, sizeof(msg), "Pair bond/gran: cannot open bond file %s (bond_create file)", bond_file_in_.c_str());
+    const std::string err = BondGran::read_bond_rows(bond_file_in_, rows);
+    if (!err.empty()) {
+      snprintf(msg, sizeof(msg), "%s", err.c_str());
       nbad = 1;
     }
-    char buf[4096];
-    int lineno = 0;
-    while (fp && fgets(buf, sizeof(buf), fp)) {
-      ++lineno;
-      char *hash = strchr(buf, '#');
-      if (hash) *hash = '\0';
-      double v[NCOL + 1];
-      int n = 0;
-      char *p = buf, *end = NULL;
-      while (n <= NCOL) {
-        v[n] = strtod(p, &end);
-        if (end == p) break;
-        ++n;
-        p = end;
-      }
-      while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
-      if (n == 0 && *p == '\0') continue;  // blank or comment
-      const bool tags_ok = n >= 2 && v[0] >= 1 && v[1] >= 1 && v[0] == std::floor(v[0]) && v[1] == std::floor(v[1]) &&
-                           v[0] != v[1];
-      if (*p != '\0' || !(n == 2 || n == 3 || n == NCOL) || !tags_ok) {
-        snprintf(msg, sizeof(msg), "Pair bond/gran: bond file %s line %d: expected 'tag_a tag_b', 'tag_a tag_b L0' "
-                 "or the %d columns bond_write writes (two different positive tags)", bond_file_in_.c_str(), lineno, NCOL);
-        nbad = 1;
-        break;
-      }
-      double row[NCOL];
-      for (int c = 0; c < NCOL; ++c) row[c] = 0.0;
-      row[0] = std::min(v[0], v[1]);
-      row[1] = std::max(v[0], v[1]);
-      row[2] = (n >= 3) ? v[2] : -1.0;  // -1: rest length from the current distance
-      if (n == NCOL) {
-        // a file line is in the a < b frame already (written so); swapped tags would flip it
-        if (v[0] > v[1]) {
-          snprintf(msg, sizeof(msg), "Pair bond/gran: bond file %s line %d: with the bond state, tag_a < tag_b",
-                   bond_file_in_.c_str(), lineno);
-          nbad = 1;
-          break;
-        }
-        for (int c = 3; c < NCOL; ++c) row[c] = v[c];
-      }
-      rows.insert(rows.end(), row, row + NCOL);
-    }
-    if (fp) fclose(fp);
-    // a bond listed twice (in either order)
-    std::vector<std::pair<double, double> > pairs;
-    for (size_t q = 0; q < rows.size(); q += NCOL) pairs.push_back(std::make_pair(rows[q], rows[q + 1]));
-    std::sort(pairs.begin(), pairs.end());
-    for (size_t q = 1; q < pairs.size() && !nbad; ++q)
-      if (pairs[q] == pairs[q - 1]) {
-        snprintf(msg, sizeof(msg), "Pair bond/gran: bond file %s lists the bond %.0f-%.0f twice", bond_file_in_.c_str(),
-                 pairs[q].first, pairs[q].second);
-        nbad = 1;
-      }
   }
   MPI_Bcast(&nbad, 1, MPI_INT, 0, world);
   if (nbad) error->all(FLERR, comm->me == 0 ? msg : "Pair bond/gran: bad bond file");
@@ -1010,15 +729,7 @@ void PairBondGran::read_bond_file()
         error->one(FLERR, msg);
       }
       double *b = store_->bond(me, nb);
-      for (int c = 0; c < B_SIZE; ++c) b[c] = 0.0;
-      b[B_TAG] = other;
-      b[B_L0] = row[2];
-      for (int c = 0; c < 3; ++c) {
-        b[B_FS + c] = row[3 + c];
-        b[B_MB + c] = row[7 + c];
-        b[B_N + c] = row[10 + c];
-      }
-      b[B_MT] = row[6];
+      BondGran::bond_slot_from_row(row, other, b);
       if (row[2] < 0.0) {
         // rest length = the current distance to the partner (owned or ghost, closest image)
         const int jm = ends[1 - e];
@@ -1046,7 +757,7 @@ void PairBondGran::read_bond_file()
 void PairBondGran::write_bond_file()
 {
   if (bond_file_out_.empty()) return;
-  const int NCOL = 13;
+  const int NCOL = BondGran::BOND_FILE_NCOL;
   int *tag = atom->tag;
   const int nlocal = atom->nlocal;
   std::vector<double> mine;
@@ -1055,8 +766,8 @@ void PairBondGran::write_bond_file()
     for (int k = 0; k < nb; ++k) {
       const double *b = store_->bond(i, k);
       if (b[B_TAG] < tag[i]) continue;  // written from the lower tag
-      const double row[NCOL] = {static_cast<double>(tag[i]), b[B_TAG], b[B_L0], b[B_FS], b[B_FS + 1], b[B_FS + 2],
-                                b[B_MT], b[B_MB], b[B_MB + 1], b[B_MB + 2], b[B_N], b[B_N + 1], b[B_N + 2]};
+      double row[NCOL];
+      BondGran::bond_file_row(static_cast<double>(tag[i]), b, row);
       mine.insert(mine.end(), row, row + NCOL);
     }
   }
@@ -1073,28 +784,12 @@ void PairBondGran::write_bond_file()
   MPI_Gatherv(mine.empty() ? NULL : mine.data(), nme, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
               MPI_DOUBLE, 0, world);
   if (comm->me != 0) return;
-  const int nrow = nall / NCOL;
-  std::vector<int> order(nrow);
-  for (int q = 0; q < nrow; ++q) order[q] = q;
-  std::sort(order.begin(), order.end(), [&](int p, int q) {
-    return all[p * NCOL] < all[q * NCOL] || (all[p * NCOL] == all[q * NCOL] && all[p * NCOL + 1] < all[q * NCOL + 1]);
-  });
-  FILE *fp = fopen(bond_file_out_.c_str(), "w");
-  if (!fp) {
+  all.resize(nall);
+  if (!BondGran::write_bond_rows(bond_file_out_, static_cast<long long>(update->ntimestep), all)) {
     char msg[1200];
     snprintf(msg, sizeof(msg), "Pair bond/gran: cannot open bond_write file %s", bond_file_out_.c_str());
     error->one(FLERR, msg);
   }
-  fprintf(fp, "# bond/gran bonds at step " BIGINT_FORMAT ", %d bonds (pair_style bond/gran bond_write; read "
-              "with bond_create file)\n# tag_a tag_b L0 Fs_x Fs_y Fs_z Mt Mb_x Mb_y Mb_z n_x n_y n_z\n",
-          update->ntimestep, nrow);
-  for (int q : order) {
-    const double *r = &all[q * NCOL];
-    fprintf(fp, "%.0f %.0f", r[0], r[1]);
-    for (int c = 2; c < NCOL; ++c) fprintf(fp, " %.17g", r[c]);
-    fprintf(fp, "\n");
-  }
-  fclose(fp);
 }
 
 // Broken bonds (marked in compute): counted, dropped from the owned rows and from bonds_.

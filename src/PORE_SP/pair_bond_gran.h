@@ -31,6 +31,7 @@ PairStyle(bond/gran,PairBondGran)
 #include <utility>
 #include <vector>
 
+#include "bond_gran_deck.h"
 #include "bond_gran_kernel.h"
 
 // AVX2 + FMA twin of the force loops, chosen at run time (GCC on x86-64)
@@ -65,12 +66,7 @@ class PairBondGran : public Pair {
   void write_bond_file();
 
  private:
-  struct Coeff {
-    BondGran::ContactParams contact;
-    BondGran::BondParams bond;
-    // raw user values, kept apart from the derived constants
-    double E, nu, e;
-  };
+  typedef BondGran::PairCoeff Coeff;  // bond_gran_deck.h
   std::vector<Coeff> coeffs_;  // (ntypes+1)^2, index itype*(ntypes+1)+jtype
   Coeff &cf(int i, int j) { return coeffs_[i * (ntypes_ + 1) + j]; }
   int ntypes_;
@@ -138,7 +134,6 @@ class PairBondGran : public Pair {
                   double energy, double dx, double dy, double dz);
   void remove_bond(int i, int k);
   void remove_contact(int i, int k);
-  double number(const char *kw, const char *val);
 };
 
 }  // namespace LAMMPS_NS

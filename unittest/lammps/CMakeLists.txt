@@ -117,3 +117,46 @@ lmp_error(pp_gravity_missing "${PPF} gravity 1000 nosuch" "gravity 'nosuch' is n
 lmp_error(pp_wall_not_wall "${PPF} wall grav" "wall 'grav' is not a fix sp/wall/servo")
 lmp_error(pp_unknown_kw "${PPF} foo 1" "unknown keyword 'foo'")
 lmp_error(pp_atom_style "${PPF}" "requires an atom style with per-particle radius" astyle=atomic)
+
+# ---------------- pair_style bond/gran on LAMMPS (issue 14)
+# The two-particle closed forms of unittest/bondgran (pair.in, check_pair.py, same
+# tolerances) in LAMMPS form (bond_pair.in): the case_<case>.in files are the LIGGGHTS
+# ones, with LAMMPS' 'dump_modify ... format line' written into copies here (the only
+# difference of syntax), re-made when a case file changes. 1 and 2 ranks (processors 2 1 1
+# splits between the two atoms: the bond straddles the boundary).
+set(BG ${PROJECT_SOURCE_DIR}/unittest/bondgran)
+set(LMP_BG_CASES ${CMAKE_CURRENT_BINARY_DIR}/bondgran_cases)
+set(LMP_PAIR_FILES "")
+foreach(c axial shear bend twist tbreak sbreak osc rigid decay)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BG}/case_${c}.in)
+  file(READ ${BG}/case_${c}.in txt)
+  string(REPLACE "dump_modify d format \"" "dump_modify d format line \"" txt "${txt}")
+  file(WRITE ${LMP_BG_CASES}/case_${c}.in.tmp "${txt}")
+  configure_file(${LMP_BG_CASES}/case_${c}.in.tmp ${LMP_BG_CASES}/case_${c}.in COPYONLY)
+  list(APPEND LMP_PAIR_FILES ${LMP_BG_CASES}/case_${c}.in)
+endforeach()
+# lmp_bond_pair(name np check-args... VARS ...): bond_pair.in on np ranks, check_pair.py
+function(lmp_bond_pair name np)
+  cmake_parse_arguments(B "" "" "VARS;ARGS" ${ARGN})
+  poresp_deck_test(NAME lmp_bondgran_${name} EXE lmp-poresp DECK bond_pair.in NP ${np} CHECK ${BG}/check_pair.py
+                   VARS ${B_VARS} FILES ${LMP_PAIR_FILES} CHECK_ARGS ${B_ARGS} TIMEOUT 120)
+  lmp_ranks(lmp_bondgran_${name} ${np})
+endfunction()
+foreach(c axial shear bend twist tbreak sbreak)
+  lmp_bond_pair(pair_${c} 1 VARS case=${c} ARGS ${c})
+  lmp_bond_pair(pair_${c}_np2 2 VARS case=${c} ARGS ${c})
+endforeach()
+lmp_bond_pair(pair_sbreak_preload 1 VARS case=sbreak preload=5e-7 ARGS sbreak 5e-7)
+lmp_bond_pair(pair_sbreak_preload_np2 2 VARS case=sbreak preload=5e-7 ARGS sbreak 5e-7)
+# undamped pair, 10^4 periods of 500 steps: period 1e-3, energy drift < 1e-4
+lmp_bond_pair(pair_osc 1 VARS case=osc periods=10000 ARGS osc 10000)
+# objectivity under a rigid quarter turn (1e-6), the pair crossing the boundary on 2 ranks
+lmp_bond_pair(pair_rigid_x 1 VARS case=rigid ax=1 az=0 ARGS rigid x)
+lmp_bond_pair(pair_rigid_z 1 VARS case=rigid ax=0 az=1 ARGS rigid z)
+lmp_bond_pair(pair_rigid_x_np2 2 VARS case=rigid ax=1 az=0 ARGS rigid x)
+lmp_bond_pair(pair_rigid_z_np2 2 VARS case=rigid ax=0 az=1 ARGS rigid z)
+# damping: free decay of the axial, bending and twisting modes at damp_b 0.1 (5%)
+foreach(m 1 2 3)
+  lmp_bond_pair(pair_decay${m} 1 VARS case=decay mode=${m} damp=0.1 ARGS decay ${m} 0.1)
+endforeach()
+lmp_bond_pair(pair_decay2_np2 2 VARS case=decay mode=2 damp=0.1 ARGS decay 2 0.1)
