@@ -4,7 +4,7 @@ STANDARD_PACKAGES list), without compiling LAMMPS:
 - PORE_SP is added to STANDARD_PACKAGES once (the script run twice);
 - src/PORE_SP holds the LAMMPS adapters, the core and Install.sh, no LIGGGHTS adapter;
 - the styles are found the way LAMMPS' CMake and Make.sh find them (fix_*.h files
-  containing FIX_CLASS), each file = style = class;
+  containing FIX_CLASS, pair_*.h containing PAIR_CLASS), each file = style = class;
 - every quoted include of the package resolves inside it or to a LAMMPS base header
   that Debian's liblammps-dev installs (the package needs nothing else of LAMMPS);
 - the make build's Install.sh 1 copies the files into src/, Install.sh 0 removes them.
@@ -36,25 +36,27 @@ print("STANDARD_PACKAGES:", " ".join(names))
 
 pkg = f"{tree}/src/PORE_SP"
 files = sorted(os.listdir(pkg))
-core = sorted(f for f in os.listdir(f"{repo}/src/PORE_SP") if re.match(r"sp_.*\.(h|cpp)$", f))
+core = sorted(f for f in os.listdir(f"{repo}/src/PORE_SP") if re.match(r"(sp_.*\.(h|cpp)|bond_gran_.*\.h)$", f))
 adapters = sorted(f for f in os.listdir(f"{repo}/src/PORE_SP/lammps") if re.search(r"\.(h|cpp)$", f))
 assert files == sorted(core + adapters + ["Install.sh"]), files
 for f in adapters:  # the LAMMPS adapters, not the LIGGGHTS ones of the same names
     assert open(f"{pkg}/{f}").read() == open(f"{repo}/src/PORE_SP/lammps/{f}").read(), f
 
-styles = {}
-for f in files:
-    if f.startswith("fix_") and f.endswith(".h"):
-        text = open(f"{pkg}/{f}").read()
-        if "FIX_CLASS" not in text:
-            continue
-        for key, cls in re.findall(r"FixStyle\(\s*([^,\s]+)\s*,\s*(\w+)\s*\)", text):
-            styles[key] = (f, cls)
-print("fix styles:", styles)
-assert set(styles) == {"sp/porepressure", "sp/wall/servo"}, styles
-for key, (f, cls) in styles.items():
-    assert f == "fix_" + key.replace("/", "_") + ".h", (key, f)
-    assert re.search(r"class\s+" + cls + r"\s*:\s*public\s+Fix\b", open(f"{pkg}/{f}").read()), (key, cls)
+for kind, macro, base_cls, want in (("fix", "FIX_CLASS", "Fix", {"sp/porepressure", "sp/wall/servo", "bond/gran/store"}),
+                                     ("pair", "PAIR_CLASS", "Pair", {"bond/gran"})):
+    styles = {}
+    for f in files:
+        if f.startswith(kind + "_") and f.endswith(".h"):
+            text = open(f"{pkg}/{f}").read()
+            if macro not in text:
+                continue
+            for key, cls in re.findall(base_cls + r"Style\(\s*([^,\s]+)\s*,\s*(\w+)\s*\)", text):
+                styles[key] = (f, cls)
+    print(kind, "styles:", styles)
+    assert set(styles) == want, styles
+    for key, (f, cls) in styles.items():
+        assert f == kind + "_" + key.replace("/", "_") + ".h", (key, f)
+        assert re.search(r"class\s+" + cls + r"\s*:\s*public\s+" + base_cls + r"\b", open(f"{pkg}/{f}").read()), (key, cls)
 
 base = set(os.listdir(lmpinc)) if os.path.isdir(lmpinc) else None
 for f in files:

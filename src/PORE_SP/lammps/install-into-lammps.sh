@@ -5,8 +5,9 @@
 #        or   (make)   cd /path/to/lammps/src && make yes-granular yes-pore_sp && make mpi
 #
 # What goes in: the LAMMPS adapters (this folder: fix_sp_porepressure.*, fix_sp_wall_servo.*,
-# file = style = class) and the host-independent core and kernels they use (../sp_*.h,
-# ../sp_*.cpp), plus Install.sh for the make build. Not copied: the LIGGGHTS adapters
+# pair_bond_gran.*, fix_bond_gran_store.*, file = style = class) and the host-independent
+# core and kernels they use (../sp_*.h, ../sp_*.cpp, ../bond_gran_*.h), plus Install.sh for
+# the make build. Not copied: the LIGGGHTS adapters
 # of the same names one folder up, and compat/ (a source tree has LAMMPS' own fmt).
 # LAMMPS' CMake compiles every src/<PKG>/*.cpp of a package listed in STANDARD_PACKAGES
 # and registers the styles of its fix_*.h / pair_*.h headers; it has no other way to
@@ -26,7 +27,7 @@ pkg="$lmp/src/PORE_SP"
 rm -rf "$pkg"
 mkdir -p "$pkg"
 cp -p "$here"/*.h "$here"/*.cpp "$here/Install.sh" "$pkg/"
-cp -p "$core"/sp_*.h "$core"/sp_*.cpp "$pkg/"
+cp -p "$core"/sp_*.h "$core"/sp_*.cpp "$core"/bond_gran_*.h "$pkg/"
 cml="$lmp/cmake/CMakeLists.txt"
 if ! grep -q 'set(STANDARD_PACKAGES' "$cml"; then
   echo "WARNING: no set(STANDARD_PACKAGES ...) in $cml (a LAMMPS before 2020?): add PORE_SP to its" \
