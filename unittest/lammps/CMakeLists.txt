@@ -160,3 +160,20 @@ foreach(m 1 2 3)
   lmp_bond_pair(pair_decay${m} 1 VARS case=decay mode=${m} damp=0.1 ARGS decay ${m} 0.1)
 endforeach()
 lmp_bond_pair(pair_decay2_np2 2 VARS case=decay mode=2 damp=0.1 ARGS decay 2 0.1)
+
+# bad input of pair_style bond/gran on LAMMPS: the LAMMPS requirements, and a few of the
+# keyword errors of the shared parsers (bond_gran_deck.h; all of them: bondgran_error_*)
+set(BG_COEFF "model hertz E 1e9 nu 0.25 e 0.5 mu 0.5 bond parallel kn_b 5e12 ks_b 2e12 sigma_t 1e7 coh 2e7 phi 30")
+function(lmp_bond_error name expected)
+  poresp_deck_test(NAME lmp_bondgran_error_${name} EXE lmp-poresp DECK bond_bad_input.in VARS ${ARGN}
+                   FILES ${BG}/bad_tag.bonds
+                   CHECK ${ERRCHECK} CHECK_ARGS --expect-error "${expected}" TIMEOUT 60)
+endfunction()
+lmp_bond_error(newton_on "requires 'newton off'" nwt=on)
+lmp_bond_error(no_ghost_vel "use 'comm_modify vel yes'" cvel=no)
+lmp_bond_error(atom_style "requires atom_style sphere" astyle=atomic)
+lmp_bond_error(unknown_keyword "unknown keyword 'bogus'" "pstyle=bogus 1")
+lmp_bond_error(coeff_unknown "unknown pair_coeff keyword 'stiff'" "pcoeff=${BG_COEFF} stiff 3")
+lmp_bond_error(no_sigma_t "needs 'sigma_t'"
+               "pcoeff=model hertz E 1e9 nu 0.25 e 0.5 mu 0.5 bond parallel kn_b 5e12 ks_b 2e12 coh 2e7 phi 30")
+lmp_bond_error(file_bad_tag "bond 1-7 names an atom that does not exist" "pstyle=bond_create file bad_tag.bonds")
