@@ -50,6 +50,8 @@ set(UCS_FILES ucs.data ucs_spec.in ucs_fine.data ucs_fine_spec.in)
 set(CASES ${CMAKE_BINARY_DIR}/unittest/cases)
 poresp_deck_test(NAME bondgran_ucs_np1 DECK ucs.in NP 1 CHECK check_ucs.py FILES ${UCS_FILES}
                  CHECK_ARGS fail TIMEOUT 300)
+# (a fixture: lmp_bondgran_ucs_vs_liggghts in unittest/lammps compares the LAMMPS run with it)
+set_tests_properties(bondgran_ucs_np1 PROPERTIES FIXTURES_SETUP bondgran_ucs_np1)
 foreach(np 2 4)
   poresp_deck_test(NAME bondgran_ucs_np${np} DECK ucs.in NP ${np} CHECK check_ucs.py FILES ${UCS_FILES}
                    CHECK_ARGS same ${CASES}/bondgran_ucs_np1 TIMEOUT 300)

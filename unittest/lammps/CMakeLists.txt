@@ -177,3 +177,24 @@ lmp_bond_error(coeff_unknown "unknown pair_coeff keyword 'stiff'" "pcoeff=${BG_C
 lmp_bond_error(no_sigma_t "needs 'sigma_t'"
                "pcoeff=model hertz E 1e9 nu 0.25 e 0.5 mu 0.5 bond parallel kn_b 5e12 ks_b 2e12 coh 2e7 phi 30")
 lmp_bond_error(file_bad_tag "bond 1-7 names an atom that does not exist" "pstyle=bond_create file bad_tag.bonds")
+
+# UCS of the 770-grain bonded prism (bond_ucs.in: unittest/bondgran/ucs.in in LAMMPS form,
+# the platens' E chosen for the same contact modulus E*): a peak, post-peak softening below
+# 80%, tension and shear breaks (check_ucs.py fail); the LAMMPS run against the LIGGGHTS one
+# of the same specimen and deck (bondgran_ucs_np1), and 2 ranks against 1: peak within 1%,
+# breaks at the peak within 2%, every pre-peak thermo row's stress within 1e-4
+# (check_ucs.py restart: the comparison of a run with another, whatever made them differ).
+set(LMP_UCS_FILES ${BG}/ucs.data ${BG}/ucs_spec.in)
+poresp_deck_test(NAME lmp_bondgran_ucs_np1 EXE lmp-poresp DECK bond_ucs.in NP 1 CHECK ${BG}/check_ucs.py
+                 FILES ${LMP_UCS_FILES} CHECK_ARGS fail TIMEOUT 300)
+set_tests_properties(lmp_bondgran_ucs_np1 PROPERTIES FIXTURES_SETUP lmp_bondgran_ucs_np1)
+add_test(NAME lmp_bondgran_ucs_vs_liggghts
+         COMMAND ${PORESP_PYTHON} ${BG}/check_ucs.py restart ${CASES}/bondgran_ucs_np1
+         WORKING_DIRECTORY ${CASES}/lmp_bondgran_ucs_np1)
+set_tests_properties(lmp_bondgran_ucs_vs_liggghts PROPERTIES
+                     FIXTURES_REQUIRED "lmp_bondgran_ucs_np1;bondgran_ucs_np1"
+                     ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
+poresp_deck_test(NAME lmp_bondgran_ucs_np2 EXE lmp-poresp DECK bond_ucs.in NP 2 CHECK ${BG}/check_ucs.py
+                 FILES ${LMP_UCS_FILES} CHECK_ARGS restart ${CASES}/lmp_bondgran_ucs_np1 TIMEOUT 300)
+set_tests_properties(lmp_bondgran_ucs_np2 PROPERTIES FIXTURES_REQUIRED lmp_bondgran_ucs_np1)
+lmp_ranks(lmp_bondgran_ucs_np2 2)
