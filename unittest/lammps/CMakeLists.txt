@@ -198,3 +198,16 @@ poresp_deck_test(NAME lmp_bondgran_ucs_np2 EXE lmp-poresp DECK bond_ucs.in NP 2 
                  FILES ${LMP_UCS_FILES} CHECK_ARGS restart ${CASES}/lmp_bondgran_ucs_np1 TIMEOUT 300)
 set_tests_properties(lmp_bondgran_ucs_np2 PROPERTIES FIXTURES_REQUIRED lmp_bondgran_ucs_np1)
 lmp_ranks(lmp_bondgran_ucs_np2 2)
+# restart: write one at step 7000 (before the peak) and go on in the same process; then
+# continue from the file in a fresh process on 2 ranks (the store's bonds, springs and
+# 'bonds formed' flag, the walls' state from the file; pair_style/pair_coeff re-issued):
+# the continuation against the run that wrote it, as bondgran_ucs_restart on LIGGGHTS
+poresp_deck_test(NAME lmp_bondgran_ucs_half EXE lmp-poresp DECK bond_ucs.in NP 1 CHECK ${BG}/check_ucs.py
+                 FILES ${LMP_UCS_FILES} VARS nhalf=7000 CHECK_ARGS same ${CASES}/lmp_bondgran_ucs_np1 TIMEOUT 300)
+set_tests_properties(lmp_bondgran_ucs_half PROPERTIES FIXTURES_REQUIRED lmp_bondgran_ucs_np1
+                     FIXTURES_SETUP lmp_bondgran_ucs_half)
+poresp_deck_test(NAME lmp_bondgran_ucs_restart EXE lmp-poresp DECK bond_ucs.in NP 2 CHECK ${BG}/check_ucs.py
+                 FILES ${LMP_UCS_FILES} VARS cont=1 rin=${CASES}/lmp_bondgran_ucs_half/ucs.restart
+                 CHECK_ARGS restart ${CASES}/lmp_bondgran_ucs_half TIMEOUT 300)
+set_tests_properties(lmp_bondgran_ucs_restart PROPERTIES FIXTURES_REQUIRED lmp_bondgran_ucs_half)
+lmp_ranks(lmp_bondgran_ucs_restart 2)
