@@ -129,6 +129,8 @@ endforeach()
 # also from a list of tags only (rest lengths from the positions)
 poresp_deck_test(NAME bondgran_bonds_save DECK ucs.in NP 1 CHECK check_ucs.py FILES ${UCS_FILES}
                  VARS nsteps=0 bwrite=ucs.bonds CHECK_ARGS bondfile TIMEOUT 120)
+# (a fixture: lmp_bondgran_bonds_from_liggghts reads its bond file on LAMMPS)
+set_tests_properties(bondgran_bonds_save PROPERTIES FIXTURES_SETUP bondgran_bonds_save)
 foreach(f ucs ucs_tags)
   poresp_deck_test(NAME bondgran_bonds_load_${f} DECK ucs.in NP 2 CHECK check_ucs.py FILES ${UCS_FILES}
                    VARS "bcreate=file ${CASES}/bondgran_bonds_save/${f}.bonds"

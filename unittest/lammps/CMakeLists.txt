@@ -211,3 +211,23 @@ poresp_deck_test(NAME lmp_bondgran_ucs_restart EXE lmp-poresp DECK bond_ucs.in N
                  CHECK_ARGS restart ${CASES}/lmp_bondgran_ucs_half TIMEOUT 300)
 set_tests_properties(lmp_bondgran_ucs_restart PROPERTIES FIXTURES_REQUIRED lmp_bondgran_ucs_half)
 lmp_ranks(lmp_bondgran_ucs_restart 2)
+# bond_write / bond_create file: bonds written after bonding (run 0), read in a fresh deck
+# on 2 ranks: the same bond count and response as the run that bonded (check_ucs.py
+# reload); also from a list of tags only, and from the file LIGGGHTS wrote (the same format)
+poresp_deck_test(NAME lmp_bondgran_bonds_save EXE lmp-poresp DECK bond_ucs.in NP 1 CHECK ${BG}/check_ucs.py
+                 FILES ${LMP_UCS_FILES} VARS nsteps=0 bwrite=ucs.bonds CHECK_ARGS bondfile TIMEOUT 120)
+set_tests_properties(lmp_bondgran_bonds_save PROPERTIES FIXTURES_SETUP lmp_bondgran_bonds_save)
+foreach(f ucs ucs_tags)
+  poresp_deck_test(NAME lmp_bondgran_bonds_load_${f} EXE lmp-poresp DECK bond_ucs.in NP 2 CHECK ${BG}/check_ucs.py
+                   FILES ${LMP_UCS_FILES} VARS "bcreate=file ${CASES}/lmp_bondgran_bonds_save/${f}.bonds"
+                   CHECK_ARGS reload ${CASES}/lmp_bondgran_ucs_np1 TIMEOUT 300)
+  set_tests_properties(lmp_bondgran_bonds_load_${f} PROPERTIES
+                       FIXTURES_REQUIRED "lmp_bondgran_bonds_save;lmp_bondgran_ucs_np1")
+  lmp_ranks(lmp_bondgran_bonds_load_${f} 2)
+endforeach()
+poresp_deck_test(NAME lmp_bondgran_bonds_from_liggghts EXE lmp-poresp DECK bond_ucs.in NP 2 CHECK ${BG}/check_ucs.py
+                 FILES ${LMP_UCS_FILES} VARS "bcreate=file ${CASES}/bondgran_bonds_save/ucs.bonds"
+                 CHECK_ARGS reload ${CASES}/lmp_bondgran_ucs_np1 TIMEOUT 300)
+set_tests_properties(lmp_bondgran_bonds_from_liggghts PROPERTIES
+                     FIXTURES_REQUIRED "bondgran_bonds_save;lmp_bondgran_ucs_np1")
+lmp_ranks(lmp_bondgran_bonds_from_liggghts 2)
