@@ -182,15 +182,15 @@ void PairBondGran::init_style()
   for (int i = 0; i < atom->nlocal; ++i) mr = std::max(mr, atom->radius[i]);
   MPI_Allreduce(&mr, &maxrad_, 1, MPI_DOUBLE, MPI_MAX, world);
   if (maxrad_ <= 0.0) error->all(FLERR, std::string("Pair bond/gran: no particles with a radius > 0 (create atoms before the run)"));
-  if (bond_tol_ * maxrad_ > neighbor->skin && comm->me == 0)
-    error->warning(FLERR, std::string("Pair bond/gran: bond_tol * max radius exceeds the neighbour skin; pairs with "
-                          "such gaps are not in the list and will not be bonded"));
+  // No bond_tol-versus-skin warning as on LIGGGHTS: the list here is not a granular (size)
+  // list but one cutoff, init_one's 2 rmax (1 + bond_tol) + skin, and every pair with a gap
+  // below bond_tol min(ri, rj) lies inside it.
 }
 
 void PairBondGran::init_list(int, NeighList *ptr) { list_ = ptr; }
 
-// Ghost cutoff: the largest contact distance plus the largest bond gap allowed at
-// creation; bonded partners are found by tag among owned and ghost atoms.
+// Neighbour and ghost cutoff: the largest contact distance plus the largest bond gap allowed
+// at creation; bonded partners are found by tag among owned and ghost atoms.
 double PairBondGran::init_one(int i, int j)
 {
   if (!setflag[i][j] && !setflag[j][i]) {
