@@ -1,13 +1,16 @@
 /* PORE_SP package for LIGGGHTS: pair_style bond/gran.
    Hertz-Mindlin (or linear) frictional contacts plus breakable parallel bonds
-   (Potyondy & Cundall 2004). Physics in bond_gran_kernel.h (host-independent);
-   this file is the LIGGGHTS adapter: neighbour loop, per-pair state, output.
+   (Potyondy & Cundall 2004). Host-independent: the kernels (bond_gran_kernel.h), the
+   per-rank state and force loops (bond_gran_pairs.h, BondGran::PairCore), keywords and
+   bond files (bond_gran_deck.h); this file is the LIGGGHTS adapter: the neighbour list
+   request, the view of the host's arrays, the store, MPI of the bond files, output.
+   The LAMMPS adapter of the same name is lammps/pair_bond_gran.h.
 
    Where the per-pair state lives: in FixBondGranStore (created by the pair, ID
    "bond_gran_store"), a fixed-size list per atom of bonds (partner tag + bond
    state) and of contacts (partner tag + shear spring). Each pair is stored on
    both atoms in the tag-ordered frame, packed on exchange and in restart files.
-   Between two reneighbourings the pair works on a per-rank copy (bonds_: each bond
+   Between two reneighbourings the pair works on a per-rank copy (PairCore: each bond
    once per rank with its partner indices and constants; contact springs next to the
    neighbour-list entries), rebuilt from the store after each neighbour build and
    written back before atoms migrate (the store's pre_exchange), before restart
@@ -32,20 +35,14 @@ PairStyle(bond/gran,PairBondGran)
 #include <vector>
 
 #include "bond_gran_deck.h"
-#include "bond_gran_kernel.h"
+#include "bond_gran_pairs.h"
 
-// AVX2 + FMA twin of the force loops, chosen at run time (GCC on x86-64)
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(PORESP_NO_SIMD)
-#define BG_HAVE_SIMD 1
-#else
-#define BG_HAVE_SIMD 0
-#endif
 #include "fix_bond_gran_store.h"
 #include "pair.h"
 
 namespace LAMMPS_NS {
 
-class PairBondGran : public Pair {
+class PairBondGran : public Pair, public BondGran::PairHost {
  public:
   PairBondGran(class LAMMPS *);
   ~PairBondGran();
@@ -60,19 +57,19 @@ class PairBondGran : public Pair {
   // mark it stale, so the next compute rebuilds it from the rows. Called by the store
   // before atoms migrate (pre_exchange), before restart packing, and after each run.
   void sync_to_store();
-  bool state_live() const { return live_; }
+  bool state_live() const { return core_.live(); }
   // bond_write: the bond list (tags, L0, stored state) to bond_file_out_, by rank 0,
   // sorted by tags (the same file on any rank count). Called by the store after each run.
   void write_bond_file();
 
  private:
-  typedef BondGran::PairCoeff Coeff;  // bond_gran_deck.h
-  std::vector<Coeff> coeffs_;  // (ntypes+1)^2, index itype*(ntypes+1)+jtype
-  Coeff &cf(int i, int j) { return coeffs_[i * (ntypes_ + 1) + j]; }
-  int ntypes_;
+  // the per-rank state and its loops (host-independent, bond_gran_pairs.h): pair_coeff
+  // tables, bonds, contact springs
+  BondGran::PairCore core_;
+  typedef BondGran::PairCoeff Coeff;
+  Coeff &cf(int i, int j) { return core_.cf(i, j); }
 
   // settings
-  double bond_tol_;       // bond when gap < bond_tol * min(ri, rj)
   bigint create_step_;    // -1: at the first run step; -2: never; else at that step
   int maxbond_, maxcontact_;
   std::string event_file_;   // break_file (CSV)
@@ -80,7 +77,6 @@ class PairBondGran : public Pair {
   int vtk_every_;
   std::string bond_file_in_;   // bond_create file: bonds read from this file
   std::string bond_file_out_;  // bond_write: bond list written at the end of each run
-  long long seed_;             // strength scatter
   int simd_;                   // simd auto (1) | off (0)
   bool simd_on_;               // this run takes force_loops_avx2
   double maxrad_;
@@ -88,52 +84,16 @@ class PairBondGran : public Pair {
   class NeighList *list_;
   FixBondGranStore *store_;
 
-  // Per-rank working state, rebuilt from the store rows after each reneighbouring
-  // (local indices are fixed in between) and written back before atoms move.
-  // Each bond once per rank: from the lower tag when both atoms are owned, from the
-  // owned atom when the partner is a ghost (the partner's rank computes it as well,
-  // with the same tag-ordered arithmetic).
-  struct BondRec {
-    int a, b;   // local indices, tag[a] < tag[b]
-    int h;      // neighbour-list entry of the pair (contact history), -1: not listed
-    int ci;     // coeffs_ index of the type pair
-    double fa, Reff, meff;  // ra/(ra+rb), ra rb/(ra+rb), ma mb/(ma+mb)
-    BondGran::BondState s;
-    BondGran::BondConst c;  // derived from radii, masses and the pair_coeff
-  };
-  std::vector<BondRec> bonds_;
-  // contact history aligned with the granular neighbour list: entry hoff_[i] + jj
-  std::vector<int> hoff_;
-  std::vector<double> hshear_;         // 3 per entry: tangential spring (on b, tag frame)
-  std::vector<unsigned char> hflag_;   // HF_CONTACT: spring live; HF_BONDED: done in the bond loop
-  enum { HF_CONTACT = 1, HF_BONDED = 2 };
-  bool live_;                 // bonds_/hshear_ hold the state (rows are stale)
-  bigint built_lastcall_;     // neighbor->lastcall when they were built
-  std::vector<std::pair<int, int> > broken_;  // (bonds_ index, break mode) of this compute
-
-  void build_from_store();
-  void force_loops(double dt);
-#if BG_HAVE_SIMD
-  void force_loops_avx2(double dt);
-#endif
-  void remove_broken();
-  double contact_pair(int a, int b, int h, double Reff, double meff, double dt, const BondGran::Kinematics &k,
-                    double F[3], double &energy, const BondGran::PairRotation *R = 0);
-
   void allocate();
-  void create_bonds();
   void read_bond_file();
-  void record_break(const BondRec &r, const BondGran::Kinematics &k, const BondGran::BondResult &br);
   void attach_store();
-  int find_bond(int i, double tag);
+  void view();  // core_.A from the host's arrays, list and store
+
+  // BondGran::PairHost
   int map_tag(double tag) const;
-  int find_contact(int i, double tag);
-  double *add_contact(int i, double tag);
-  int find_entry(int i, int j) const;
-  void apply_pair(int a, int b, int i, int j, const double F[3], const double Ta[3], const double Tb[3],
-                  double energy, double dx, double dy, double dz);
-  void remove_bond(int i, int k);
-  void remove_contact(int i, int k);
+  int closest_image(int i, int j);
+  void fail_one(const char *msg);
+  void tally(int i, int j, double energy, double fx, double fy, double fz, double dx, double dy, double dz);
 };
 
 }  // namespace LAMMPS_NS

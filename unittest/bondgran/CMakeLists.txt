@@ -104,6 +104,10 @@ poresp_deck_test(NAME bondgran_rolling_off DECK rolling.in NP 1 CHECK check_roll
 # kernel (no LIGGGHTS): rigid rotation of a bonded pair leaves its stored state unchanged
 # in the pair's own frame (issue 12 item 3); strength draws have their distribution (item 4)
 poresp_unit_test(bondgran_kernel test_bond_kernel.cpp)
+# the per-rank state and force loops both hosts run (bond_gran_pairs.h, no host): a bonded pair
+# in shear on one rank and split over two (owned + ghost) gives the closed form and the same
+# bits, across a rebuild from the store rows; the tension break on the same step
+poresp_unit_test(bondgran_pairs test_bond_pairs.cpp)
 
 # strength scatter in a deck: the 770-grain prism stretched affinely until every bond broke;
 # the drawn strengths of all 3808 bonds have the distribution's mean and sd (5 standard

@@ -2,8 +2,9 @@
    doc/pair_bond_gran.md (section LAMMPS).
 
    The LIGGGHTS adapter (../pair_bond_gran.cpp) method for method, around the same
-   host-free kernels (../bond_gran_kernel.h), keyword parsers and bond files
-   (../bond_gran_deck.h) and crack records (../bond_gran_cracks.h). What differs on
+   host-free code: kernels (../bond_gran_kernel.h), per-rank state and force loops
+   (../bond_gran_pairs.h), keyword parsers and bond files (../bond_gran_deck.h) and crack
+   records (../bond_gran_cracks.h). What differs on
    LAMMPS (29 Sep 2021, the headers of Debian's liblammps-dev):
    - neighbour list: the default request of Pair::init_style (half, newton off: every
      owned-owned pair once, every owned-ghost pair on the owned atom's rank) at the
@@ -47,8 +48,8 @@ const char *STORE_ID = "bond_gran_store";
    ====================================================================== */
 
 PairBondGran::PairBondGran(LAMMPS *lmp)
-    : Pair(lmp), ntypes_(0), bond_tol_(0.01), create_step_(-1), maxbond_(16), maxcontact_(16), vtk_every_(0),
-      seed_(0), simd_(1), simd_on_(false), maxrad_(0.0), list_(NULL), store_(NULL), live_(false), built_lastcall_(-1)
+    : Pair(lmp), create_step_(-1), maxbond_(16), maxcontact_(16), vtk_every_(0),
+      simd_(1), simd_on_(false), maxrad_(0.0), list_(NULL), store_(NULL)
 {
   single_enable = 0;
   restartinfo = 0;  // pair_style/pair_coeff are re-issued after read_restart; bonds are in the store
@@ -68,12 +69,13 @@ PairBondGran::~PairBondGran()
 void PairBondGran::allocate()
 {
   allocated = 1;
-  ntypes_ = atom->ntypes;
-  memory->create(setflag, ntypes_ + 1, ntypes_ + 1, "pair:setflag");
-  memory->create(cutsq, ntypes_ + 1, ntypes_ + 1, "pair:cutsq");
-  for (int i = 0; i <= ntypes_; ++i)
-    for (int j = 0; j <= ntypes_; ++j) setflag[i][j] = 0;
-  coeffs_.assign((ntypes_ + 1) * (ntypes_ + 1), Coeff());
+  const int nt = atom->ntypes;
+  core_.ntypes = nt;
+  memory->create(setflag, nt + 1, nt + 1, "pair:setflag");
+  memory->create(cutsq, nt + 1, nt + 1, "pair:cutsq");
+  for (int i = 0; i <= nt; ++i)
+    for (int j = 0; j <= nt; ++j) setflag[i][j] = 0;
+  core_.coeffs.assign((nt + 1) * (nt + 1), Coeff());
 }
 
 // pair_style keywords: parsed by BondGran::parse_pair_settings (bond_gran_deck.h, the same
@@ -81,15 +83,15 @@ void PairBondGran::allocate()
 void PairBondGran::settings(int narg, char **arg)
 {
   BondGran::PairSettings s;
-  s.bond_tol = bond_tol_;
+  s.bond_tol = core_.bond_tol;
   s.create_step = create_step_;
   s.maxbond = maxbond_;
   s.maxcontact = maxcontact_;
-  s.seed = seed_;
+  s.seed = core_.seed;
   s.simd = simd_;
   const std::string err = BondGran::parse_pair_settings(narg, arg, s);
   if (!err.empty()) error->all(FLERR, err);
-  bond_tol_ = s.bond_tol;
+  core_.bond_tol = s.bond_tol;
   create_step_ = static_cast<bigint>(s.create_step);
   maxbond_ = s.maxbond;
   maxcontact_ = s.maxcontact;
@@ -98,7 +100,7 @@ void PairBondGran::settings(int narg, char **arg)
   vtk_every_ = s.vtk_every;
   bond_file_in_ = s.bond_file_in;
   bond_file_out_ = s.bond_file_out;
-  seed_ = s.seed;
+  core_.seed = s.seed;
   simd_ = s.simd;
   attach_store();
   store_->set_outputs(event_file_, vtk_prefix_, vtk_every_);
@@ -146,7 +148,7 @@ void PairBondGran::attach_store()
   if (store_->owner != this) {
     if (store_->owner) store_->sync_rows();
     store_->owner = this;
-    live_ = false;
+    // (a fresh pair holds no state: core_.live() is false)
   }
 }
 
@@ -199,7 +201,7 @@ double PairBondGran::init_one(int i, int j)
     error->all(FLERR, std::string(msg));
   }
   if (!setflag[i][j]) cf(i, j) = cf(j, i);
-  return 2.0 * maxrad_ * (1.0 + bond_tol_);
+  return 2.0 * maxrad_ * (1.0 + core_.bond_tol);
 }
 
 // atom->map without reading past its array for a tag above the largest one (a lost atom,
@@ -210,316 +212,6 @@ int PairBondGran::map_tag(double tag) const
   return atom->map(static_cast<int>(tag));
 }
 
-int PairBondGran::find_bond(int i, double tag)
-{
-  const int nb = static_cast<int>(store_->data[i][H_NB]);
-  for (int k = 0; k < nb; ++k)
-    if (store_->bond(i, k)[B_TAG] == tag) return k;
-  return -1;
-}
-
-int PairBondGran::find_contact(int i, double tag)
-{
-  const int nc = static_cast<int>(store_->data[i][H_NC]);
-  for (int k = 0; k < nc; ++k)
-    if (store_->contact(i, k)[C_TAG] == tag) return k;
-  return -1;
-}
-
-double *PairBondGran::add_contact(int i, double tag)
-{
-  const int nc = static_cast<int>(store_->data[i][H_NC]);
-  if (nc >= store_->maxcontact) {
-    char msg[200];
-    snprintf(msg, sizeof(msg), "Pair bond/gran: atom %d has more than maxcontact = %d contacts; raise maxcontact",
-             static_cast<int>(atom->tag[i]), store_->maxcontact);
-    error->one(FLERR, std::string(msg));
-  }
-  double *c = store_->contact(i, nc);
-  for (int s = 0; s < C_SIZE; ++s) c[s] = 0.0;
-  c[C_TAG] = tag;
-  store_->data[i][H_NC] = nc + 1;
-  return c;
-}
-
-// The slots after k move down one (not the last into k): the rows keep the order of
-// bonds_, so a rebuild from the rows (after write_restart, at a run's end) computes the
-// bonds in the same order as before and the run continues with the same round-off.
-void PairBondGran::remove_bond(int i, int k)
-{
-  const int nb = static_cast<int>(store_->data[i][H_NB]);
-  if (k != nb - 1) memmove(store_->bond(i, k), store_->bond(i, k + 1), sizeof(double) * B_SIZE * (nb - 1 - k));
-  store_->data[i][H_NB] = nb - 1;
-}
-
-void PairBondGran::remove_contact(int i, int k)
-{
-  const int nc = static_cast<int>(store_->data[i][H_NC]);
-  if (k != nc - 1) memcpy(store_->contact(i, k), store_->contact(i, nc - 1), sizeof(double) * C_SIZE);
-  store_->data[i][H_NC] = nc - 1;
-}
-
-// Runs once (first compute of the first run, or at the requested step): bond every
-// listed pair whose gap is below bond_tol * min(ri, rj) and whose types are bonded.
-// A pair with a ghost partner is bonded on each rank from that rank's owned atom.
-void PairBondGran::create_bonds()
-{
-  double **x = atom->x;
-  double *radius = atom->radius;
-  int *type = atom->type;
-  tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-  const int inum = list_->inum;
-  int *ilist = list_->ilist, *numneigh = list_->numneigh, **firstneigh = list_->firstneigh;
-  for (int ii = 0; ii < inum; ++ii) {
-    const int i = ilist[ii];
-    for (int jj = 0; jj < numneigh[i]; ++jj) {
-      const int j = firstneigh[i][jj] & NEIGHMASK;
-      if (cf(type[i], type[j]).bond.mode == BondGran::BOND_NONE) continue;
-      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-      const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double gap = d - radius[i] - radius[j];
-      if (gap >= bond_tol_ * std::min(radius[i], radius[j])) continue;
-      const int ends[2] = {i, j};
-      for (int e = 0; e < 2; ++e) {
-        const int me = ends[e], other = ends[1 - e];
-        if (me >= nlocal) continue;
-        if (find_bond(me, tag[other]) >= 0) continue;
-        const int nb = static_cast<int>(store_->data[me][H_NB]);
-        if (nb >= store_->maxbond) {
-          char msg[200];
-          snprintf(msg, sizeof(msg), "Pair bond/gran: atom %d would get more than maxbond = %d bonds; raise maxbond",
-                   tag[me], store_->maxbond);
-          error->one(FLERR, std::string(msg));
-        }
-        double *b = store_->bond(me, nb);
-        for (int s = 0; s < B_SIZE; ++s) b[s] = 0.0;
-        b[B_TAG] = tag[other];
-        b[B_L0] = d;
-        // unit normal from the lower tag to the higher (x[j] - x[i] is the pair's image)
-        const double sg = (tag[i] < tag[j] ? 1.0 : -1.0) / d;
-        b[B_N] = sg * dx;
-        b[B_N + 1] = sg * dy;
-        b[B_N + 2] = sg * dz;
-        store_->data[me][H_NB] = nb + 1;
-        store_->peratom[me][0] = nb + 1;
-      }
-    }
-  }
-  store_->bonds_created = 1;
-}
-
-// Force F (on b, -F on a) and torques of one pair, tag-ordered a < b, added to the owned
-// ones of the two atoms; the virial/energy tally is for the list's i, j (dx = x_i - x_j).
-BG_INLINE void PairBondGran::apply_pair(int a, int b, int i, int j, const double F[3], const double Ta[3],
-                              const double Tb[3], double energy, double dx, double dy, double dz)
-{
-  const int nlocal = atom->nlocal;
-  double **f = atom->f, **torque = atom->torque;
-  if (a < nlocal)
-    for (int c = 0; c < 3; ++c) {
-      f[a][c] -= F[c];
-      torque[a][c] += Ta[c];
-    }
-  if (b < nlocal)
-    for (int c = 0; c < 3; ++c) {
-      f[b][c] += F[c];
-      torque[b][c] += Tb[c];
-    }
-  if (evflag) {
-    const double sgn = (i == b) ? 1.0 : -1.0;  // force on i
-    ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, sgn * F[0], sgn * F[1], sgn * F[2], dx, dy, dz);
-  }
-}
-
-// Neighbour-list entry of the pair (i, j), or -1. Entries live under their owned atom.
-int PairBondGran::find_entry(int i, int j) const
-{
-  const int nlocal = atom->nlocal;
-  const int ends[2][2] = {{i, j}, {j, i}};
-  for (int e = 0; e < 2; ++e) {
-    const int p = ends[e][0], q = ends[e][1];
-    if (p >= nlocal || hoff_[p] < 0) continue;
-    const int *jl = list_->firstneigh[p];
-    for (int jj = 0; jj < list_->numneigh[p]; ++jj)
-      if ((jl[jj] & NEIGHMASK) == q) return hoff_[p] + jj;
-  }
-  return -1;
-}
-
-// Per-rank state from the store rows: contact springs onto the neighbour list entries,
-// bonds into bonds_ (each once per rank, partner indices resolved once).
-void PairBondGran::build_from_store()
-{
-  tagint *tag = atom->tag, *type = atom->type;
-  double *radius = atom->radius, *rmass = atom->rmass;
-  double **x = atom->x;
-  const int nlocal = atom->nlocal;
-  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
-  const int inum = list_->inum;
-  int *ilist = list_->ilist, *numneigh = list_->numneigh, **firstneigh = list_->firstneigh;
-
-  hoff_.assign(nlocal, -1);
-  int total = 0;
-  for (int ii = 0; ii < inum; ++ii) {
-    hoff_[ilist[ii]] = total;
-    total += numneigh[ilist[ii]];
-  }
-  hshear_.assign(3 * static_cast<size_t>(total), 0.0);
-  hflag_.assign(total, 0);
-  for (int ii = 0; ii < inum; ++ii) {
-    const int i = ilist[ii];
-    if (store_->data[i][H_NC] == 0.0) continue;
-    for (int jj = 0; jj < numneigh[i]; ++jj) {
-      const int j = firstneigh[i][jj] & NEIGHMASK;
-      const int kc = find_contact(i, tag[j]);
-      if (kc < 0) continue;
-      const int e = hoff_[i] + jj;
-      for (int c = 0; c < 3; ++c) hshear_[3 * e + c] = store_->contact(i, kc)[C_SHEAR + c];
-      hflag_[e] = HF_CONTACT;
-    }
-  }
-
-  bonds_.clear();
-  // capacity once (an upper bound: bonds between owned atoms are in two rows): growing by
-  // doubling copied the 224-byte records of ~10^5 bonds several times at each rebuild
-  size_t nrows = 0;
-  for (int i = 0; i < nlocal; ++i) nrows += static_cast<size_t>(store_->data[i][H_NB]);
-  bonds_.reserve(nrows);
-  for (int i = 0; i < nlocal; ++i) {
-    const int nb = static_cast<int>(store_->data[i][H_NB]);
-    store_->peratom[i][0] = nb;
-    store_->peratom[i][1] = store_->data[i][H_BROKEN_T];
-    store_->peratom[i][2] = store_->data[i][H_BROKEN_S];
-    for (int kk = 0; kk < nb; ++kk) {
-      const double *bi = store_->bond(i, kk);
-      const int jtag = static_cast<int>(bi[B_TAG]);
-      const int jm = map_tag(bi[B_TAG]);
-      if (jm < 0) {
-        char msg[400];
-        snprintf(msg, sizeof(msg), "Pair bond/gran: bond partner %d of atom %d is not on this rank nor a ghost; "
-                 "raise the ghost cutoff ('comm_modify cutoff ...'), or the partner was lost "
-                 "through a fixed boundary (use boundary m)", jtag, tag[i]);
-        // error->one aborts without flushing the screen file: say it on stderr as well
-        fprintf(stderr, "ERROR on proc %d: %s\n", comm->me, msg);
-        error->one(FLERR, std::string(msg));
-      }
-      // closest image only matters with periodic axes (it walks the sametag chain)
-      const int j = periodic ? domain->closest_image(i, jm) : jm;
-      // an owned pair is kept once, from its lower tag
-      if (j < nlocal && tag[i] > tag[j]) continue;
-      if (j < nlocal && find_bond(j, tag[i]) < 0)
-        error->one(FLERR, std::string("Pair bond/gran: bond stored on one atom only (internal error)"));
-      BondRec r;
-      r.a = (tag[i] < tag[j]) ? i : j;
-      r.b = (r.a == i) ? j : i;
-      r.h = find_entry(r.a, r.b);
-      if (r.h >= 0) hflag_[r.h] |= HF_BONDED;
-      r.ci = type[r.a] * (ntypes_ + 1) + type[r.b];
-      r.s.L0 = bi[B_L0];
-      for (int c = 0; c < 3; ++c) {
-        r.s.Fs[c] = bi[B_FS + c];
-        r.s.Mb[c] = bi[B_MB + c];
-      }
-      r.s.Mt = bi[B_MT];
-      for (int c = 0; c < 3; ++c) r.s.n0[c] = bi[B_N + c];
-      if (r.s.n0[0] == 0.0 && r.s.n0[1] == 0.0 && r.s.n0[2] == 0.0) {
-        // a bond read without its frame (bond file of tags only): the current normal
-        double dr[3], dd = 0.0;
-        for (int c = 0; c < 3; ++c) {
-          dr[c] = x[r.b][c] - x[r.a][c];
-          dd += dr[c] * dr[c];
-        }
-        for (int c = 0; c < 3; ++c) r.s.n0[c] = dr[c] / std::sqrt(dd);
-      }
-      r.meff = rmass[r.a] * rmass[r.b] / (rmass[r.a] + rmass[r.b]);
-      r.fa = radius[r.a] / (radius[r.a] + radius[r.b]);
-      r.Reff = radius[r.a] * radius[r.b] / (radius[r.a] + radius[r.b]);
-      const BondGran::BondParams &bp = coeffs_[r.ci].bond;
-      BondGran::bond_prepare(bp, radius[r.a], radius[r.b], rmass[r.a], rmass[r.b], r.c);
-      if (bp.dist != BondGran::DIST_NONE) {
-        // the same numbers on every rank and after every rebuild: from the tags and the seed
-        r.c.sigma_t = BondGran::draw_strength(bp.sigma_t, bp.dist, bp.sd_t, bp.weibull_m, tag[r.a], tag[r.b], seed_, 0);
-        r.c.coh = BondGran::draw_strength(bp.coh, bp.dist, bp.sd_c, bp.weibull_m, tag[r.a], tag[r.b], seed_, 1);
-      }
-      bonds_.push_back(r);
-    }
-  }
-  live_ = true;
-  built_lastcall_ = neighbor->lastcall;
-}
-
-// Rows current again: bond state by tag into both owned rows, contact lists rewritten
-// from the neighbour-list springs. The per-rank arrays are stale afterwards.
-void PairBondGran::sync_to_store()
-{
-  if (!live_) return;
-  live_ = false;
-  tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-  for (size_t n = 0; n < bonds_.size(); ++n) {
-    const BondRec &r = bonds_[n];
-    const int ends[2] = {r.a, r.b};
-    for (int e = 0; e < 2; ++e) {
-      const int me = ends[e];
-      if (me >= nlocal) continue;
-      const int k = find_bond(me, tag[ends[1 - e]]);
-      if (k < 0) error->one(FLERR, std::string("Pair bond/gran: bond missing from the store (internal error)"));
-      double *b = store_->bond(me, k);
-      for (int c = 0; c < 3; ++c) {
-        b[B_FS + c] = r.s.Fs[c];
-        b[B_MB + c] = r.s.Mb[c];
-        b[B_N + c] = r.s.n0[c];
-      }
-      b[B_MT] = r.s.Mt;
-    }
-  }
-  for (int i = 0; i < nlocal; ++i) store_->data[i][H_NC] = 0.0;
-  const int inum = list_->inum;
-  int *ilist = list_->ilist, *numneigh = list_->numneigh, **firstneigh = list_->firstneigh;
-  for (int ii = 0; ii < inum; ++ii) {
-    const int i = ilist[ii];
-    for (int jj = 0; jj < numneigh[i]; ++jj) {
-      const int e = hoff_[i] + jj;
-      if (!(hflag_[e] & HF_CONTACT)) continue;
-      const int j = firstneigh[i][jj] & NEIGHMASK;
-      const double *sh = &hshear_[3 * static_cast<size_t>(e)];
-      double *ci = add_contact(i, tag[j]);
-      for (int c = 0; c < 3; ++c) ci[C_SHEAR + c] = sh[c];
-      if (j < nlocal) {
-        double *cj = add_contact(j, tag[i]);
-        for (int c = 0; c < 3; ++c) cj[C_SHEAR + c] = sh[c];
-      }
-    }
-  }
-  for (int i = 0; i < nlocal; ++i) store_->peratom[i][3] = store_->data[i][H_NC];
-}
-
-// Hertz/linear contact of the tag-ordered pair (a, b) whose spring is list entry h;
-// k is the pair's kinematics, overlap > 0. Adds the force on b to F; returns F_n.
-BG_INLINE double PairBondGran::contact_pair(int a, int b, int h, double Reff, double meff, double dt,
-                                const BondGran::Kinematics &k, double F[3], double &energy,
-                                const BondGran::PairRotation *R)
-{
-  double *radius = atom->radius;
-  int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const double overlap = radius[a] + radius[b] - k.d;
-  double *shear = &hshear_[3 * static_cast<size_t>(h)];
-  if (!(hflag_[h] & HF_CONTACT)) {
-    shear[0] = shear[1] = shear[2] = 0.0;
-    hflag_[h] |= HF_CONTACT;
-  }
-  BondGran::ContactResult cr;
-  BondGran::contact(k, overlap, Reff, meff, dt, cf(type[a], type[b]).contact, shear, cr, R);
-  for (int c = 0; c < 3; ++c) F[c] += cr.F[c];
-  energy += cr.energy;
-  double **peratom = store_->peratom;
-  if (a < nlocal) peratom[a][3] += 1.0;
-  if (b < nlocal) peratom[b][3] += 1.0;
-  return cr.fn;
-}
-
 void PairBondGran::compute(int eflag, int vflag)
 {
   if (eflag || vflag)
@@ -527,160 +219,79 @@ void PairBondGran::compute(int eflag, int vflag)
   else
     evflag = vflag_fdotr = eflag_global = vflag_global = eflag_atom = vflag_atom = 0;
 
+  view();
   const bigint step = update->ntimestep;
   if (!store_->bonds_created &&
       ((create_step_ == -1) || (create_step_ >= 0 && step >= create_step_))) {
     sync_to_store();
     if (bond_file_in_.empty())
-      create_bonds();
+      core_.create_bonds();
     else
       read_bond_file();
+    store_->bonds_created = 1;
   }
-  if (live_ && neighbor->lastcall != built_lastcall_)
+  if (core_.live() && neighbor->lastcall != core_.built_lastcall())
     error->one(FLERR, std::string("Pair bond/gran: neighbour list rebuilt without pre_exchange (internal error)"));
-  if (!live_) build_from_store();
+  if (!core_.live()) core_.build_from_store(neighbor->lastcall);
 
   // Incremental springs advance only in real steps: the force evaluation of a
   // run's setup (and of each run after read_restart) must not add a v*dt again.
   const double dt = update->setupflag ? 0.0 : update->dt;
-#if BG_HAVE_SIMD
-  if (simd_on_)
-    force_loops_avx2(dt);
-  else
-#endif
-    force_loops(dt);
-  if (!broken_.empty()) remove_broken();
+  core_.compute(dt, simd_on_);
 }
 
-#if BG_HAVE_SIMD
-// force_loops compiled a second time for AVX2 + FMA (everything it calls inlined into it):
-// the bond and contact arithmetic then takes fused multiply-adds and 4-wide registers.
-// Chosen at run time where the CPU has both (simd auto); results differ from the baseline
-// code in the last bits only, and runs on one machine take the same path on any rank count.
-__attribute__((target("avx2,fma"), flatten)) void PairBondGran::force_loops_avx2(double dt) { force_loops(dt); }
-#endif
-
-// The two force loops of compute(): contacts of unbonded listed pairs, then the bonds with
-// the contacts of touching bonded pairs.
-BG_INLINE void PairBondGran::force_loops(double dt)
+// Rows current again (called by the store before atoms migrate, before restart packing and
+// after each run): the state of bonds and springs back into the store rows.
+void PairBondGran::sync_to_store()
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  double *radius = atom->radius, *rmass = atom->rmass;
-  tagint *tag = atom->tag, *type = atom->type;
-  double **peratom = store_->peratom;
-  const int nlocal = atom->nlocal;
-  const bool want_energy = eflag_global || eflag_atom;
-  const double zero3[3] = {0.0, 0.0, 0.0};
-  BondGran::Kinematics k;
-  double Ta[3], Tb[3];
-
-  for (int i = 0; i < nlocal; ++i) peratom[i][3] = 0.0;
-
-  // ---------------- contacts of unbonded listed pairs (bonded ones: in the bond loop)
-  const int inum = list_->inum;
-  int *ilist = list_->ilist, *numneigh = list_->numneigh, **firstneigh = list_->firstneigh;
-  for (int ii = 0; ii < inum; ++ii) {
-    const int i = ilist[ii];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    // data() + offset: an atom without neighbours may sit at the end (hoff_[i] == size)
-    unsigned char *fl = hflag_.data() + hoff_[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], ri = radius[i];
-    for (int jj = 0; jj < jnum; ++jj) {
-      if (fl[jj] & HF_BONDED) continue;
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double radsum = ri + radius[j];
-      if (rsq >= radsum * radsum) {  // not touching: the tangential spring is forgotten
-        if (fl[jj]) fl[jj] = 0;
-        continue;
-      }
-      const int a = (tag[i] < tag[j]) ? i : j, b = (a == i) ? j : i;
-      BondGran::kinematics(x[a], x[b], v[a], v[b], omega[a], omega[b], radius[a], radius[b], k);
-      double F[3] = {0.0, 0.0, 0.0}, energy = 0.0;
-      const double Reff = radius[a] * radius[b] / radsum;
-      const double meff = rmass[a] * rmass[b] / (rmass[a] + rmass[b]);
-      const double fn = contact_pair(a, b, hoff_[i] + jj, Reff, meff, dt, k, F, energy);
-      const BondGran::ContactParams &cp = cf(type[a], type[b]).contact;
-      double Mr[3] = {0.0, 0.0, 0.0};
-      if (cp.mu_r > 0.0) BondGran::rolling_torque(k, cp.mu_r, Reff, fn, Mr);
-      BondGran::torques(k, F, Mr, Ta, Tb);
-      apply_pair(a, b, i, j, F, Ta, Tb, energy, dx, dy, dz);
-    }
-  }
-
-  // ---------------- bonds (with the contact of a touching bonded pair)
-  broken_.clear();
-  const int nbonds = static_cast<int>(bonds_.size());
-  for (int n = 0; n < nbonds; ++n) {
-    BondRec &r = bonds_[n];
-    const int a = r.a, b = r.b;
-    BondGran::kinematics_f(x[a], x[b], v[a], v[b], omega[a], omega[b], r.fa, k);
-    double F[3] = {0.0, 0.0, 0.0}, energy = 0.0;
-    // one rotation of the pair's frame for the bond state and the contact spring beside it
-    BondGran::PairRotation R;
-    BondGran::bond_rotation(k, dt, r.s, R);
-    if (r.h >= 0) {
-      if (k.d < radius[a] + radius[b])
-        contact_pair(a, b, r.h, r.Reff, r.meff, dt, k, F, energy, &R);
-      else if (hflag_[r.h] & HF_CONTACT)
-        hflag_[r.h] &= ~HF_CONTACT;
-    }
-    const Coeff &co = coeffs_[r.ci];
-    BondGran::BondResult br;
-    BondGran::bond_step(k, R, r.c, co.bond, dt, r.s, br, want_energy, false);
-    const double *M = zero3;
-    if (br.B >= 1.0) {
-      // broken: no bond force from this step on; the pair carries on as a contact
-      broken_.push_back(std::make_pair(n, br.mode));
-      if (a < nlocal && store_->want_events()) record_break(r, k, br);  // once, by the lower tag's owner
-    } else {
-      for (int c = 0; c < 3; ++c) F[c] += br.F[c];
-      M = br.M;
-      energy += br.energy;
-    }
-    BondGran::torques(k, F, M, Ta, Tb);
-    apply_pair(a, b, a, b, F, Ta, Tb, energy, x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]);
-  }
-  for (int i = 0; i < nlocal; ++i)
-    if (peratom[i][3] > store_->maxcontact) {
-      char msg[200];
-      snprintf(msg, sizeof(msg), "Pair bond/gran: atom %d has more than maxcontact = %d contacts; raise maxcontact",
-               tag[i], store_->maxcontact);
-      error->one(FLERR, std::string(msg));
-    }
+  if (!core_.live()) return;
+  view();
+  core_.sync_to_store();
 }
 
-// One crack record (bond_gran_cracks.h) for the store's CSV and VTK files.
-void PairBondGran::record_break(const BondRec &r, const BondGran::Kinematics &k, const BondGran::BondResult &br)
+// The core's view of this rank's arrays, neighbour list and store rows.
+void PairBondGran::view()
 {
-  using namespace BondGran;
-  double **x = atom->x;
-  double *radius = atom->radius;
-  const int a = r.a;
-  const bigint step = update->ntimestep;
-  double ev[CR_SIZE];
-  ev[CR_STEP] = static_cast<double>(step);
-  ev[CR_TIME] = update->atime + (step - update->atimestep) * update->dt;
-  for (int c = 0; c < 3; ++c) {
-    ev[CR_X + c] = x[a][c] + k.la * k.n[c];
-    ev[CR_NX + c] = k.n[c];
-  }
-  ev[CR_MODE] = static_cast<double>(br.mode);
-  ev[CR_TAGA] = static_cast<double>(atom->tag[a]);
-  ev[CR_TAGB] = static_cast<double>(atom->tag[r.b]);
-  ev[CR_B] = br.B;
-  const double rmin = std::min(radius[a], radius[r.b]);
-  ev[CR_RADIUS] = coeffs_[r.ci].bond.lambda * rmin;
-  ev[CR_AREA] = 1.0 / r.c.invA;
-  ev[CR_SIGMA] = br.sigma;
-  ev[CR_TAU] = br.tau;
-  ev[CR_SIGMA_T] = r.c.sigma_t;
-  ev[CR_COH] = r.c.coh;
-  ev[CR_ENERGY] = bond_energy(r.c, r.s, k.d);
-  store_->events.insert(store_->events.end(), ev, ev + CR_SIZE);
+  BondGran::PairArrays &A = core_.A;
+  A.nlocal = atom->nlocal;
+  A.me = comm->me;
+  A.x = atom->x;
+  A.v = atom->v;
+  A.omega = atom->omega;
+  A.f = atom->f;
+  A.torque = atom->torque;
+  A.radius = atom->radius;
+  A.rmass = atom->rmass;
+  A.tag = atom->tag;  // tagint = int (LAMMPS_SMALLBIG, Debian's build); a 64-bit tagint does not compile here
+  A.type = atom->type;
+  A.periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
+  A.ghost_cutoff_cmd = "comm_modify cutoff";
+  A.inum = list_->inum;
+  A.ilist = list_->ilist;
+  A.numneigh = list_->numneigh;
+  A.firstneigh = list_->firstneigh;
+  A.neighmask = NEIGHMASK;
+  A.data = store_->data;
+  A.peratom = store_->peratom;
+  A.maxbond = store_->maxbond;
+  A.maxcontact = store_->maxcontact;
+  A.events = store_->want_events() ? &store_->events : nullptr;
+  A.step = static_cast<long long>(update->ntimestep);
+  A.time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  A.want_energy = eflag_global || eflag_atom;
+  A.evflag = evflag != 0;
+  core_.host_ = this;
 }
+
+int PairBondGran::closest_image(int i, int j) { return domain->closest_image(i, j); }
+
+void PairBondGran::fail_one(const char *msg) { error->one(FLERR, std::string(msg)); }
+
+void PairBondGran::tally(int i, int j, double energy, double fx, double fy, double fz, double dx, double dy, double dz)
+{
+  ev_tally_xyz(i, j, atom->nlocal, 0, energy, 0.0, fx, fy, fz, dx, dy, dz);
+}
+
 
 // bond_create file F: bonds from a text file instead of the gap criterion. Lines
 // "tag_a tag_b [L0 [Fs_x Fs_y Fs_z Mt Mb_x Mb_y Mb_z n_x n_y n_z]]" (the format bond_write
@@ -802,32 +413,3 @@ void PairBondGran::write_bond_file()
   }
 }
 
-// Broken bonds (marked in compute): counted, dropped from the owned rows and from bonds_.
-void PairBondGran::remove_broken()
-{
-  tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-  for (size_t q = 0; q < broken_.size(); ++q) {
-    BondRec &r = bonds_[broken_[q].first];
-    const int mode = broken_[q].second;
-    const int col = (mode == BondGran::BROKEN_TENSION) ? H_BROKEN_T : H_BROKEN_S;
-    const int pcol = (mode == BondGran::BROKEN_TENSION) ? 1 : 2;
-    const int ends[2] = {r.a, r.b};
-    for (int e = 0; e < 2; ++e) {
-      const int me = ends[e];
-      if (me >= nlocal) continue;
-      store_->data[me][col] += 1.0;
-      store_->peratom[me][pcol] = store_->data[me][col];
-      const int k = find_bond(me, tag[ends[1 - e]]);
-      if (k < 0) error->one(FLERR, std::string("Pair bond/gran: bond missing from the store (internal error)"));
-      remove_bond(me, k);
-      store_->peratom[me][0] = store_->data[me][H_NB];
-    }
-    if (r.h >= 0) hflag_[r.h] &= ~HF_BONDED;
-    r.a = -1;
-  }
-  size_t w = 0;
-  for (size_t n = 0; n < bonds_.size(); ++n)
-    if (bonds_[n].a >= 0) bonds_[w++] = bonds_[n];
-  bonds_.resize(w);
-}
