@@ -122,6 +122,8 @@ foreach(d normal weibull)
   endif()
   poresp_deck_test(NAME bondgran_strength_${d} DECK stretch.in NP 1 CHECK check_stretch.py
                    VARS ${sv} FILES ucs.data CHECK_ARGS dist ${d} ${sc} TIMEOUT 120)
+  # (a fixture: lmp_bondgran_strength_${d}_vs_liggghts compares the LAMMPS break list with it)
+  set_tests_properties(bondgran_strength_${d} PROPERTIES FIXTURES_SETUP bondgran_strength_${d})
   poresp_deck_test(NAME bondgran_strength_${d}_np2 DECK stretch.in NP 2 CHECK check_stretch.py
                    VARS ${sv} FILES ucs.data CHECK_ARGS same ${CASES}/bondgran_strength_${d} TIMEOUT 120)
   set_tests_properties(bondgran_strength_${d}_np2 PROPERTIES DEPENDS bondgran_strength_${d})

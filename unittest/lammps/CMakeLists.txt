@@ -231,3 +231,31 @@ poresp_deck_test(NAME lmp_bondgran_bonds_from_liggghts EXE lmp-poresp DECK bond_
 set_tests_properties(lmp_bondgran_bonds_from_liggghts PROPERTIES
                      FIXTURES_REQUIRED "bondgran_bonds_save;lmp_bondgran_ucs_np1")
 lmp_ranks(lmp_bondgran_bonds_from_liggghts 2)
+
+# strength scatter (bond_stretch.in: unittest/bondgran/stretch.in in LAMMPS form): the drawn
+# sigma_t and coh of all 3808 bonds have the distribution's mean and sd (5 standard errors,
+# check_stretch.py dist); 2 ranks break the same bonds at the same steps with the same
+# strengths as 1, and so does LIGGGHTS (check_stretch.py same: the lists equal exactly)
+foreach(d normal weibull)
+  if(d STREQUAL normal)
+    set(sv "strength=strength normal sigma_t_sd 5e6 coh_sd 1e7")
+    set(sc 2e7 5e6 4e7 1e7)
+  else()
+    set(sv "strength=strength weibull weibull_m 3")
+    set(sc 2e7 3 4e7 3)
+  endif()
+  poresp_deck_test(NAME lmp_bondgran_strength_${d} EXE lmp-poresp DECK bond_stretch.in NP 1
+                   CHECK ${BG}/check_stretch.py VARS ${sv} FILES ${BG}/ucs.data CHECK_ARGS dist ${d} ${sc} TIMEOUT 120)
+  set_tests_properties(lmp_bondgran_strength_${d} PROPERTIES FIXTURES_SETUP lmp_bondgran_strength_${d})
+  poresp_deck_test(NAME lmp_bondgran_strength_${d}_np2 EXE lmp-poresp DECK bond_stretch.in NP 2
+                   CHECK ${BG}/check_stretch.py VARS ${sv} FILES ${BG}/ucs.data
+                   CHECK_ARGS same ${CASES}/lmp_bondgran_strength_${d} TIMEOUT 120)
+  set_tests_properties(lmp_bondgran_strength_${d}_np2 PROPERTIES FIXTURES_REQUIRED lmp_bondgran_strength_${d})
+  lmp_ranks(lmp_bondgran_strength_${d}_np2 2)
+  add_test(NAME lmp_bondgran_strength_${d}_vs_liggghts
+           COMMAND ${PORESP_PYTHON} ${BG}/check_stretch.py same ${CASES}/bondgran_strength_${d}
+           WORKING_DIRECTORY ${CASES}/lmp_bondgran_strength_${d})
+  set_tests_properties(lmp_bondgran_strength_${d}_vs_liggghts PROPERTIES
+                       FIXTURES_REQUIRED "lmp_bondgran_strength_${d};bondgran_strength_${d}"
+                       ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
+endforeach()
