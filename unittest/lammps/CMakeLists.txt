@@ -259,3 +259,10 @@ foreach(d normal weibull)
                        FIXTURES_REQUIRED "lmp_bondgran_strength_${d};bondgran_strength_${d}"
                        ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
 endforeach()
+
+# rolling resistance (pair_coeff mu_r) of an unbonded contact: couple mu_r R* F_n, none by
+# default (bond_rolling.in: unittest/bondgran/rolling.in in LAMMPS form, check_rolling.py)
+poresp_deck_test(NAME lmp_bondgran_rolling EXE lmp-poresp DECK bond_rolling.in CHECK ${BG}/check_rolling.py
+                 VARS mu_r=0.1 CHECK_ARGS 0.1 TIMEOUT 120)
+poresp_deck_test(NAME lmp_bondgran_rolling_off EXE lmp-poresp DECK bond_rolling.in CHECK ${BG}/check_rolling.py
+                 VARS mu_r=0 CHECK_ARGS 0 TIMEOUT 120)
