@@ -266,3 +266,8 @@ poresp_deck_test(NAME lmp_bondgran_rolling EXE lmp-poresp DECK bond_rolling.in C
                  VARS mu_r=0.1 CHECK_ARGS 0.1 TIMEOUT 120)
 poresp_deck_test(NAME lmp_bondgran_rolling_off EXE lmp-poresp DECK bond_rolling.in CHECK ${BG}/check_rolling.py
                  VARS mu_r=0 CHECK_ARGS 0 TIMEOUT 120)
+
+# crack records across a restart (bond_cracks_restart.in: unittest/bondgran/cracks_restart.in
+# on bond_ucs.in, 'clear' between): the CSV continued, never wiped, the VTK files cumulative
+poresp_deck_test(NAME lmp_bondgran_cracks_restart EXE lmp-poresp DECK bond_cracks_restart.in
+                 CHECK ${BG}/check_cracks.py FILES bond_ucs.in ${LMP_UCS_FILES} TIMEOUT 300)
