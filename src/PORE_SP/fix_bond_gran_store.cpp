@@ -3,6 +3,7 @@
 
 #include "fix_bond_gran_store.h"
 #include "pair_bond_gran.h"
+#include "bond_gran_rows.h"
 
 #include <mpi.h>
 #include <cstdlib>
@@ -32,7 +33,7 @@ FixBondGranStore::FixBondGranStore(LAMMPS *lmp, int narg, char **arg)
   maxbond = atoi(arg[3]);
   maxcontact = atoi(arg[4]);
   if (maxbond < 1 || maxcontact < 1) error->all(FLERR, "Fix bond/gran/store: maxbond and maxcontact must be >= 1");
-  rowsize = H_SIZE + maxbond * B_SIZE + maxcontact * C_SIZE;
+  rowsize = BondGran::row_size(maxbond, maxcontact);
 
   restart_global = 1;
   restart_peratom = 1;
@@ -79,49 +80,18 @@ void FixBondGranStore::set_outputs(const std::string &csv, const std::string &vt
   vtk_every = every;
 }
 
-// Rank 0 opens the break file before the first run that uses it. A fresh store starts
-// it anew; a store read from a restart file continues it: the records up to the restart
-// step are kept (also in memory, so the VTK files stay cumulative), later ones (from a
-// run that went on past the restart and is being redone) dropped.
+// Rank 0 opens the break file before the first run that uses it, anew, or continued after a
+// restart (BondGran::crack_csv_open, bond_gran_rows.h).
 void FixBondGranStore::open_outputs()
 {
   if (outputs_open || event_file.empty()) return;
   outputs_open = true;
   if (comm->me != 0) return;
-  std::vector<std::string> kept;
-  if (restarted) {
-    FILE *in = fopen(event_file.c_str(), "r");
-    if (in) {
-      char buf[4096];
-      bool header_ok = false;
-      if (fgets(buf, sizeof(buf), in)) header_ok = strncmp(buf, BondGran::crack_csv_header(),
-                                                           strlen(BondGran::crack_csv_header())) == 0;
-      if (!header_ok) {
-        char msg[600];
-        snprintf(msg, sizeof(msg), "Pair bond/gran: break_file %s has another format; it is started anew",
-                 event_file.c_str());
-        error->warning(FLERR, msg);
-      }
-      while (header_ok && fgets(buf, sizeof(buf), in)) {
-        std::string line(buf);
-        while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
-        double r[BondGran::CR_SIZE];
-        if (!BondGran::crack_csv_parse(line, r) || r[BondGran::CR_STEP] > update->ntimestep) continue;
-        kept.push_back(line);
-        records.insert(records.end(), r, r + BondGran::CR_SIZE);
-      }
-      fclose(in);
-    }
-  }
-  evfp = fopen(event_file.c_str(), "w");
-  if (!evfp) {
-    char msg[600];
-    snprintf(msg, sizeof(msg), "Pair bond/gran: cannot open break_file %s for writing", event_file.c_str());
-    error->one(FLERR, msg);
-  }
-  fprintf(evfp, "%s\n", BondGran::crack_csv_header());
-  for (const std::string &l : kept) fprintf(evfp, "%s\n", l.c_str());
-  fflush(evfp);
+  std::string warning;
+  const std::string err = BondGran::crack_csv_open(event_file, restarted, static_cast<long long>(update->ntimestep),
+                                                   records, evfp, warning);
+  if (!warning.empty()) error->warning(FLERR, warning.c_str());
+  if (!err.empty()) error->one(FLERR, err.c_str());
 }
 
 // Between two reneighbourings the pair keeps the state in its own per-rank arrays; the
@@ -140,12 +110,7 @@ void FixBondGranStore::min_pre_exchange() { sync_rows(); }
 // contacts at every compute) and by unpack_exchange
 void FixBondGranStore::update_peratom()
 {
-  for (int i = 0; i < atom->nlocal; ++i) {
-    peratom[i][0] = data[i][H_NB];
-    peratom[i][1] = data[i][H_BROKEN_T];
-    peratom[i][2] = data[i][H_BROKEN_S];
-    peratom[i][3] = data[i][H_NC];
-  }
+  for (int i = 0; i < atom->nlocal; ++i) BondGran::row_peratom(data[i], peratom[i]);
 }
 
 void FixBondGranStore::end_of_step()
@@ -195,18 +160,9 @@ void FixBondGranStore::flush_events()
 void FixBondGranStore::write_vtk()
 {
   if (comm->me != 0) return;
-  char name[1024];
-  snprintf(name, sizeof(name), "%s_" BIGINT_FORMAT ".vtp", vtk_prefix.c_str(), update->ntimestep);
-  FILE *fp = fopen(name, "w");
-  if (!fp) {
-    char msg[1200];
-    snprintf(msg, sizeof(msg), "Pair bond/gran: cannot open break_vtk file %s for writing", name);
-    error->one(FLERR, msg);
-  }
   const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-  BondGran::crack_vtp(fp, records.data(), records.size() / BondGran::CR_SIZE, time,
-                      static_cast<double>(update->ntimestep));
-  fclose(fp);
+  const std::string err = BondGran::crack_vtk_write(vtk_prefix, static_cast<long long>(update->ntimestep), time, records);
+  if (!err.empty()) error->one(FLERR, err.c_str());
 }
 
 // [1] intact bonds, [2] bonds broken in tension, [3] in shear, [4] contacts.
@@ -227,56 +183,34 @@ void FixBondGranStore::grow_arrays(int nmax)
   array_atom = peratom;
 }
 
-// Only the used slots are copied and only the header is cleared: no slot beyond the
-// counts is ever read (slots are filled when a bond or contact is added), and touching
-// whole rows (2.3 KB per atom at maxbond 14, maxcontact 20) made the start-up and LIGGGHTS'
-// atom sorting move tens of MB for nothing.
+// rows by their used slots only (bond_gran_rows.h)
 void FixBondGranStore::copy_arrays(int i, int j, int)
 {
-  const int nb = static_cast<int>(data[i][H_NB]), nc = static_cast<int>(data[i][H_NC]);
-  memcpy(data[j], data[i], sizeof(double) * (H_SIZE + nb * B_SIZE));
-  memcpy(contact(j, 0), contact(i, 0), sizeof(double) * nc * C_SIZE);
+  BondGran::row_copy(data[i], data[j], maxbond);
   memcpy(peratom[j], peratom[i], sizeof(double) * 4);
 }
 
 void FixBondGranStore::set_arrays(int i)
 {
-  memset(data[i], 0, sizeof(double) * H_SIZE);
+  BondGran::row_clear(data[i]);
   memset(peratom[i], 0, sizeof(double) * 4);
 }
 
-int FixBondGranStore::used_size(int i) const
-{
-  return H_SIZE + static_cast<int>(data[i][H_NB]) * B_SIZE + static_cast<int>(data[i][H_NC]) * C_SIZE;
-}
+int FixBondGranStore::used_size(int i) const { return BondGran::row_used(data[i]); }
 
-// exchange/restart buffers carry only the used slots: header, bonds, contacts
 int FixBondGranStore::pack_exchange(int i, double *buf)
 {
   if (owner && owner->state_live())
     error->one(FLERR, "Pair bond/gran: atoms migrate while the pair holds the bond state (internal error: "
                       "no pre_exchange before this exchange)");
-  const int nb = static_cast<int>(data[i][H_NB]), nc = static_cast<int>(data[i][H_NC]);
-  int m = 0;
-  for (int c = 0; c < H_SIZE; ++c) buf[m++] = data[i][c];
-  for (int k = 0; k < nb * B_SIZE; ++k) buf[m++] = bond(i, 0)[k];
-  for (int k = 0; k < nc * C_SIZE; ++k) buf[m++] = contact(i, 0)[k];
-  return m;
+  return BondGran::row_pack(data[i], maxbond, buf);
 }
 
 int FixBondGranStore::unpack_exchange(int nlocal, double *buf)
 {
-  set_arrays(nlocal);
-  int m = 0;
-  for (int c = 0; c < H_SIZE; ++c) data[nlocal][c] = buf[m++];
-  const int nb = static_cast<int>(data[nlocal][H_NB]), nc = static_cast<int>(data[nlocal][H_NC]);
-  if (nb > maxbond || nc > maxcontact) error->one(FLERR, "Pair bond/gran: atom arrived with more bonds/contacts than maxbond/maxcontact");
-  for (int k = 0; k < nb * B_SIZE; ++k) bond(nlocal, 0)[k] = buf[m++];
-  for (int k = 0; k < nc * C_SIZE; ++k) contact(nlocal, 0)[k] = buf[m++];
-  peratom[nlocal][0] = nb;
-  peratom[nlocal][1] = data[nlocal][H_BROKEN_T];
-  peratom[nlocal][2] = data[nlocal][H_BROKEN_S];
-  peratom[nlocal][3] = nc;
+  const int m = BondGran::row_unpack(data[nlocal], maxbond, maxcontact, buf);
+  if (m < 0) error->one(FLERR, "Pair bond/gran: atom arrived with more bonds/contacts than maxbond/maxcontact");
+  BondGran::row_peratom(data[nlocal], peratom[nlocal]);
   return m;
 }
 
@@ -304,31 +238,22 @@ int FixBondGranStore::size_restart(int i)
 }
 int FixBondGranStore::maxsize_restart() { return rowsize + 1; }
 
-// Global restart data: a tag, the layout version of the per-atom rows, the "bonds formed"
-// flag. The tag lets a file from an earlier row layout (which began with the flag, 0 or
-// 1) stop with an ERROR instead of being read as garbage.
-namespace {
-const double RESTART_TAG = 731.0e6;  // any value a 0/1 flag cannot be
-const double LAYOUT_VERSION = 2.0;   // 2: bond slot with its normal (B_N), contact slot without a stamp
-}  // namespace
-
+// Global restart data: BondGran::store_restart_record (bond_gran_rows.h)
 void FixBondGranStore::write_restart(FILE *fp)
 {
-  double list[3] = {RESTART_TAG, LAYOUT_VERSION, static_cast<double>(bonds_created)};
+  double list[BondGran::STORE_RESTART_N];
+  BondGran::store_restart_record(bonds_created, list);
   if (comm->me == 0) {
     int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 3, fp);
+    fwrite(list, sizeof(double), BondGran::STORE_RESTART_N, fp);
   }
 }
 
 void FixBondGranStore::restart(char *buf)
 {
-  double *list = reinterpret_cast<double *>(buf);
-  if (list[0] != RESTART_TAG || list[1] != LAYOUT_VERSION)
-    error->all(FLERR, "Pair bond/gran: the restart file holds bonds in an older layout (written before the "
-                      "bond frame was stored); rebond from the data file, or rerun with the version that wrote it");
-  bonds_created = static_cast<int>(list[2]);
+  const std::string err = BondGran::store_restart_read(reinterpret_cast<double *>(buf), bonds_created);
+  if (!err.empty()) error->all(FLERR, err.c_str());
   restarted = true;
 }
 

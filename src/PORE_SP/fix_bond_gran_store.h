@@ -21,6 +21,7 @@ FixStyle(bond/gran/store,FixBondGranStore)
 #include "fix.h"
 #include "bond_gran_cracks.h"
 #include "bond_gran_deck.h"
+#include "bond_gran_rows.h"
 
 namespace LAMMPS_NS {
 
@@ -63,12 +64,8 @@ class FixBondGranStore : public Fix {
   double **data;     // per-atom rows
   double **peratom;  // dump columns: intact, broken tension, broken shear, contacts
   int bonds_created; // bonds formed once; kept in restart files
-  double *bond(int i, int k) { return data[i] + BondGranLayout::H_SIZE + k * BondGranLayout::B_SIZE; }
-  double *contact(int i, int k)
-  {
-    return data[i] + BondGranLayout::H_SIZE + maxbond * BondGranLayout::B_SIZE +
-           k * BondGranLayout::C_SIZE;
-  }
+  double *bond(int i, int k) { return BondGran::row_bond(data[i], k); }
+  double *contact(int i, int k) { return BondGran::row_contact(data[i], maxbond, k); }
 
   // Crack records (one per broken bond, BondGran::CR_* fields, bond_gran_cracks.h):
   // events = this rank's since the last flush (every step); records = all of them on
