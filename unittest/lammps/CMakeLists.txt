@@ -271,3 +271,19 @@ poresp_deck_test(NAME lmp_bondgran_rolling_off EXE lmp-poresp DECK bond_rolling.
 # on bond_ucs.in, 'clear' between): the CSV continued, never wiped, the VTK files cumulative
 poresp_deck_test(NAME lmp_bondgran_cracks_restart EXE lmp-poresp DECK bond_cracks_restart.in
                  CHECK ${BG}/check_cracks.py FILES bond_ucs.in ${LMP_UCS_FILES} TIMEOUT 300)
+
+# The UCS rig as users run it: examples/ucs/ucs_lammps.in (the LAMMPS form of ucs.in) on the
+# random rig prism of unittest/specimen (specimen_make_rigprism, ~460 grains, boundary m m m,
+# stop at the post-peak drop) against ucs.in on LIGGGHTS on the same specimen: peak within 2%
+# (check_ucs_peak.py; rig_ucs itself is DISABLED for its strain gauges, not for the peak).
+set(RP ${CASES}/specimen_make_rigprism)
+set(RIGVARS data=${RP}/prism.data spec=${RP}/prism_spec.in)
+poresp_deck_test(NAME lmp_rig_ucs_liggghts DECK ${PROJECT_SOURCE_DIR}/examples/ucs/ucs.in VARS ${RIGVARS} TIMEOUT 300)
+set_tests_properties(lmp_rig_ucs_liggghts PROPERTIES FIXTURES_REQUIRED rig_prism FIXTURES_SETUP lmp_rig_ucs_liggghts)
+poresp_deck_test(NAME lmp_rig_ucs EXE lmp-poresp DECK ${PROJECT_SOURCE_DIR}/examples/ucs/ucs_lammps.in VARS ${RIGVARS}
+                 CHECK check_ucs_peak.py CHECK_ARGS ${CASES}/lmp_rig_ucs_liggghts 0.02 TIMEOUT 300)
+set_tests_properties(lmp_rig_ucs PROPERTIES FIXTURES_REQUIRED "rig_prism;lmp_rig_ucs_liggghts")
+poresp_deck_test(NAME lmp_rig_ucs_np2 EXE lmp-poresp DECK ${PROJECT_SOURCE_DIR}/examples/ucs/ucs_lammps.in NP 2
+                 VARS ${RIGVARS} CHECK check_ucs_peak.py CHECK_ARGS ${CASES}/lmp_rig_ucs_liggghts 0.02 TIMEOUT 300)
+set_tests_properties(lmp_rig_ucs_np2 PROPERTIES FIXTURES_REQUIRED "rig_prism;lmp_rig_ucs_liggghts")
+lmp_ranks(lmp_rig_ucs_np2 2)
