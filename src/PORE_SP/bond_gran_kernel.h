@@ -1,6 +1,7 @@
 /* PORE_SP: host-independent kernels of pair_style bond/gran.
-   Only <cmath>: the LIGGGHTS adapter (pair_bond_gran.cpp) and the unit tests call
-   the same expressions; a LAMMPS port would be another adapter around them.
+   Only <cmath>: both hosts' adapters (pair_bond_gran.cpp, lammps/pair_bond_gran.cpp,
+   through the shared loops of bond_gran_pairs.h) and the unit tests call the same
+   expressions.
 
    Frame convention, used by every function here: the pair is ordered by atom tag,
    a = lower tag, b = higher tag; n is the unit vector from a to b; all vector
