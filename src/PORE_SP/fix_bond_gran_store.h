@@ -20,18 +20,12 @@ FixStyle(bond/gran/store,FixBondGranStore)
 
 #include "fix.h"
 #include "bond_gran_cracks.h"
+#include "bond_gran_deck.h"
+#include "bond_gran_rows.h"
 
 namespace LAMMPS_NS {
 
-// Per-atom layout of the store (doubles): header, then bond slots, then contact slots.
-namespace BondGranLayout {
-enum Header { H_NB = 0, H_NC, H_BROKEN_T, H_BROKEN_S, H_SIZE };
-// bond slot: partner tag, L0, Fs[3], Mt, Mb[3], N[3] (unit normal of the last step, the
-// frame Fs and Mb are stored in; all in the tag-ordered frame, acting on the higher tag)
-enum BondSlot { B_TAG = 0, B_L0, B_FS, B_MT = B_FS + 3, B_MB, B_N = B_MB + 3, B_SIZE = B_N + 3 };
-// contact slot: partner tag, shear spring[3]
-enum ContactSlot { C_TAG = 0, C_SHEAR, C_SIZE = C_SHEAR + 3 };
-}  // namespace BondGranLayout
+// Per-atom layout of the store: BondGranLayout in bond_gran_deck.h (shared by both hosts)
 
 class FixBondGranStore : public Fix {
  public:
@@ -70,12 +64,8 @@ class FixBondGranStore : public Fix {
   double **data;     // per-atom rows
   double **peratom;  // dump columns: intact, broken tension, broken shear, contacts
   int bonds_created; // bonds formed once; kept in restart files
-  double *bond(int i, int k) { return data[i] + BondGranLayout::H_SIZE + k * BondGranLayout::B_SIZE; }
-  double *contact(int i, int k)
-  {
-    return data[i] + BondGranLayout::H_SIZE + maxbond * BondGranLayout::B_SIZE +
-           k * BondGranLayout::C_SIZE;
-  }
+  double *bond(int i, int k) { return BondGran::row_bond(data[i], k); }
+  double *contact(int i, int k) { return BondGran::row_contact(data[i], maxbond, k); }
 
   // Crack records (one per broken bond, BondGran::CR_* fields, bond_gran_cracks.h):
   // events = this rank's since the last flush (every step); records = all of them on

@@ -50,6 +50,8 @@ set(UCS_FILES ucs.data ucs_spec.in ucs_fine.data ucs_fine_spec.in)
 set(CASES ${CMAKE_BINARY_DIR}/unittest/cases)
 poresp_deck_test(NAME bondgran_ucs_np1 DECK ucs.in NP 1 CHECK check_ucs.py FILES ${UCS_FILES}
                  CHECK_ARGS fail TIMEOUT 300)
+# (a fixture: lmp_bondgran_ucs_vs_liggghts in unittest/lammps compares the LAMMPS run with it)
+set_tests_properties(bondgran_ucs_np1 PROPERTIES FIXTURES_SETUP bondgran_ucs_np1)
 foreach(np 2 4)
   poresp_deck_test(NAME bondgran_ucs_np${np} DECK ucs.in NP ${np} CHECK check_ucs.py FILES ${UCS_FILES}
                    CHECK_ARGS same ${CASES}/bondgran_ucs_np1 TIMEOUT 300)
@@ -102,6 +104,10 @@ poresp_deck_test(NAME bondgran_rolling_off DECK rolling.in NP 1 CHECK check_roll
 # kernel (no LIGGGHTS): rigid rotation of a bonded pair leaves its stored state unchanged
 # in the pair's own frame (issue 12 item 3); strength draws have their distribution (item 4)
 poresp_unit_test(bondgran_kernel test_bond_kernel.cpp)
+# the per-rank state and force loops both hosts run (bond_gran_pairs.h, no host): a bonded pair
+# in shear on one rank and split over two (owned + ghost) gives the closed form and the same
+# bits, across a rebuild from the store rows; the tension break on the same step
+poresp_unit_test(bondgran_pairs test_bond_pairs.cpp)
 
 # strength scatter in a deck: the 770-grain prism stretched affinely until every bond broke;
 # the drawn strengths of all 3808 bonds have the distribution's mean and sd (5 standard
@@ -116,6 +122,8 @@ foreach(d normal weibull)
   endif()
   poresp_deck_test(NAME bondgran_strength_${d} DECK stretch.in NP 1 CHECK check_stretch.py
                    VARS ${sv} FILES ucs.data CHECK_ARGS dist ${d} ${sc} TIMEOUT 120)
+  # (a fixture: lmp_bondgran_strength_${d}_vs_liggghts compares the LAMMPS break list with it)
+  set_tests_properties(bondgran_strength_${d} PROPERTIES FIXTURES_SETUP bondgran_strength_${d})
   poresp_deck_test(NAME bondgran_strength_${d}_np2 DECK stretch.in NP 2 CHECK check_stretch.py
                    VARS ${sv} FILES ucs.data CHECK_ARGS same ${CASES}/bondgran_strength_${d} TIMEOUT 120)
   set_tests_properties(bondgran_strength_${d}_np2 PROPERTIES DEPENDS bondgran_strength_${d})
@@ -127,6 +135,8 @@ endforeach()
 # also from a list of tags only (rest lengths from the positions)
 poresp_deck_test(NAME bondgran_bonds_save DECK ucs.in NP 1 CHECK check_ucs.py FILES ${UCS_FILES}
                  VARS nsteps=0 bwrite=ucs.bonds CHECK_ARGS bondfile TIMEOUT 120)
+# (a fixture: lmp_bondgran_bonds_from_liggghts reads its bond file on LAMMPS)
+set_tests_properties(bondgran_bonds_save PROPERTIES FIXTURES_SETUP bondgran_bonds_save)
 foreach(f ucs ucs_tags)
   poresp_deck_test(NAME bondgran_bonds_load_${f} DECK ucs.in NP 2 CHECK check_ucs.py FILES ${UCS_FILES}
                    VARS "bcreate=file ${CASES}/bondgran_bonds_save/${f}.bonds"

@@ -117,3 +117,173 @@ lmp_error(pp_gravity_missing "${PPF} gravity 1000 nosuch" "gravity 'nosuch' is n
 lmp_error(pp_wall_not_wall "${PPF} wall grav" "wall 'grav' is not a fix sp/wall/servo")
 lmp_error(pp_unknown_kw "${PPF} foo 1" "unknown keyword 'foo'")
 lmp_error(pp_atom_style "${PPF}" "requires an atom style with per-particle radius" astyle=atomic)
+
+# ---------------- pair_style bond/gran on LAMMPS (issue 14)
+# The two-particle closed forms of unittest/bondgran (pair.in, check_pair.py, same
+# tolerances) in LAMMPS form (bond_pair.in): the case_<case>.in files are the LIGGGHTS
+# ones, with LAMMPS' 'dump_modify ... format line' written into copies here (the only
+# difference of syntax), re-made when a case file changes. 1 and 2 ranks (processors 2 1 1
+# splits between the two atoms: the bond straddles the boundary).
+set(BG ${PROJECT_SOURCE_DIR}/unittest/bondgran)
+set(LMP_BG_CASES ${CMAKE_CURRENT_BINARY_DIR}/bondgran_cases)
+set(LMP_PAIR_FILES "")
+foreach(c axial shear bend twist tbreak sbreak osc rigid decay)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BG}/case_${c}.in)
+  file(READ ${BG}/case_${c}.in txt)
+  string(REPLACE "dump_modify d format \"" "dump_modify d format line \"" txt "${txt}")
+  file(WRITE ${LMP_BG_CASES}/case_${c}.in.tmp "${txt}")
+  configure_file(${LMP_BG_CASES}/case_${c}.in.tmp ${LMP_BG_CASES}/case_${c}.in COPYONLY)
+  list(APPEND LMP_PAIR_FILES ${LMP_BG_CASES}/case_${c}.in)
+endforeach()
+# lmp_bond_pair(name np check-args... VARS ...): bond_pair.in on np ranks, check_pair.py
+function(lmp_bond_pair name np)
+  cmake_parse_arguments(B "" "" "VARS;ARGS" ${ARGN})
+  poresp_deck_test(NAME lmp_bondgran_${name} EXE lmp-poresp DECK bond_pair.in NP ${np} CHECK ${BG}/check_pair.py
+                   VARS ${B_VARS} FILES ${LMP_PAIR_FILES} CHECK_ARGS ${B_ARGS} TIMEOUT 120)
+  lmp_ranks(lmp_bondgran_${name} ${np})
+endfunction()
+foreach(c axial shear bend twist tbreak sbreak)
+  lmp_bond_pair(pair_${c} 1 VARS case=${c} ARGS ${c})
+  lmp_bond_pair(pair_${c}_np2 2 VARS case=${c} ARGS ${c})
+endforeach()
+lmp_bond_pair(pair_sbreak_preload 1 VARS case=sbreak preload=5e-7 ARGS sbreak 5e-7)
+lmp_bond_pair(pair_sbreak_preload_np2 2 VARS case=sbreak preload=5e-7 ARGS sbreak 5e-7)
+# undamped pair, 10^4 periods of 500 steps: period 1e-3, energy drift < 1e-4
+lmp_bond_pair(pair_osc 1 VARS case=osc periods=10000 ARGS osc 10000)
+# objectivity under a rigid quarter turn (1e-6), the pair crossing the boundary on 2 ranks
+lmp_bond_pair(pair_rigid_x 1 VARS case=rigid ax=1 az=0 ARGS rigid x)
+lmp_bond_pair(pair_rigid_z 1 VARS case=rigid ax=0 az=1 ARGS rigid z)
+lmp_bond_pair(pair_rigid_x_np2 2 VARS case=rigid ax=1 az=0 ARGS rigid x)
+lmp_bond_pair(pair_rigid_z_np2 2 VARS case=rigid ax=0 az=1 ARGS rigid z)
+# damping: free decay of the axial, bending and twisting modes at damp_b 0.1 (5%)
+foreach(m 1 2 3)
+  lmp_bond_pair(pair_decay${m} 1 VARS case=decay mode=${m} damp=0.1 ARGS decay ${m} 0.1)
+endforeach()
+lmp_bond_pair(pair_decay2_np2 2 VARS case=decay mode=2 damp=0.1 ARGS decay 2 0.1)
+
+# bad input of pair_style bond/gran on LAMMPS: the LAMMPS requirements, and a few of the
+# keyword errors of the shared parsers (bond_gran_deck.h; all of them: bondgran_error_*)
+set(BG_COEFF "model hertz E 1e9 nu 0.25 e 0.5 mu 0.5 bond parallel kn_b 5e12 ks_b 2e12 sigma_t 1e7 coh 2e7 phi 30")
+function(lmp_bond_error name expected)
+  poresp_deck_test(NAME lmp_bondgran_error_${name} EXE lmp-poresp DECK bond_bad_input.in VARS ${ARGN}
+                   FILES ${BG}/bad_tag.bonds
+                   CHECK ${ERRCHECK} CHECK_ARGS --expect-error "${expected}" TIMEOUT 60)
+endfunction()
+lmp_bond_error(newton_on "requires 'newton off'" nwt=on)
+lmp_bond_error(no_ghost_vel "use 'comm_modify vel yes'" cvel=no)
+lmp_bond_error(atom_style "requires atom_style sphere" astyle=atomic)
+lmp_bond_error(unknown_keyword "unknown keyword 'bogus'" "pstyle=bogus 1")
+lmp_bond_error(coeff_unknown "unknown pair_coeff keyword 'stiff'" "pcoeff=${BG_COEFF} stiff 3")
+lmp_bond_error(no_sigma_t "needs 'sigma_t'"
+               "pcoeff=model hertz E 1e9 nu 0.25 e 0.5 mu 0.5 bond parallel kn_b 5e12 ks_b 2e12 coh 2e7 phi 30")
+lmp_bond_error(file_bad_tag "bond 1-7 names an atom that does not exist" "pstyle=bond_create file bad_tag.bonds")
+
+# UCS of the 770-grain bonded prism (bond_ucs.in: unittest/bondgran/ucs.in in LAMMPS form,
+# the platens' E chosen for the same contact modulus E*): a peak, post-peak softening below
+# 80%, tension and shear breaks (check_ucs.py fail); the LAMMPS run against the LIGGGHTS one
+# of the same specimen and deck (bondgran_ucs_np1), and 2 ranks against 1: peak within 1%,
+# breaks at the peak within 2%, every pre-peak thermo row's stress within 1e-4
+# (check_ucs.py restart: the comparison of a run with another, whatever made them differ).
+set(LMP_UCS_FILES ${BG}/ucs.data ${BG}/ucs_spec.in)
+poresp_deck_test(NAME lmp_bondgran_ucs_np1 EXE lmp-poresp DECK bond_ucs.in NP 1 CHECK ${BG}/check_ucs.py
+                 FILES ${LMP_UCS_FILES} CHECK_ARGS fail TIMEOUT 300)
+set_tests_properties(lmp_bondgran_ucs_np1 PROPERTIES FIXTURES_SETUP lmp_bondgran_ucs_np1)
+add_test(NAME lmp_bondgran_ucs_vs_liggghts
+         COMMAND ${PORESP_PYTHON} ${BG}/check_ucs.py restart ${CASES}/bondgran_ucs_np1
+         WORKING_DIRECTORY ${CASES}/lmp_bondgran_ucs_np1)
+set_tests_properties(lmp_bondgran_ucs_vs_liggghts PROPERTIES
+                     FIXTURES_REQUIRED "lmp_bondgran_ucs_np1;bondgran_ucs_np1"
+                     ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
+poresp_deck_test(NAME lmp_bondgran_ucs_np2 EXE lmp-poresp DECK bond_ucs.in NP 2 CHECK ${BG}/check_ucs.py
+                 FILES ${LMP_UCS_FILES} CHECK_ARGS restart ${CASES}/lmp_bondgran_ucs_np1 TIMEOUT 300)
+set_tests_properties(lmp_bondgran_ucs_np2 PROPERTIES FIXTURES_REQUIRED lmp_bondgran_ucs_np1)
+lmp_ranks(lmp_bondgran_ucs_np2 2)
+# restart: write one at step 7000 (before the peak) and go on in the same process; then
+# continue from the file in a fresh process on 2 ranks (the store's bonds, springs and
+# 'bonds formed' flag, the walls' state from the file; pair_style/pair_coeff re-issued):
+# the continuation against the run that wrote it, as bondgran_ucs_restart on LIGGGHTS
+poresp_deck_test(NAME lmp_bondgran_ucs_half EXE lmp-poresp DECK bond_ucs.in NP 1 CHECK ${BG}/check_ucs.py
+                 FILES ${LMP_UCS_FILES} VARS nhalf=7000 CHECK_ARGS same ${CASES}/lmp_bondgran_ucs_np1 TIMEOUT 300)
+set_tests_properties(lmp_bondgran_ucs_half PROPERTIES FIXTURES_REQUIRED lmp_bondgran_ucs_np1
+                     FIXTURES_SETUP lmp_bondgran_ucs_half)
+poresp_deck_test(NAME lmp_bondgran_ucs_restart EXE lmp-poresp DECK bond_ucs.in NP 2 CHECK ${BG}/check_ucs.py
+                 FILES ${LMP_UCS_FILES} VARS cont=1 rin=${CASES}/lmp_bondgran_ucs_half/ucs.restart
+                 CHECK_ARGS restart ${CASES}/lmp_bondgran_ucs_half TIMEOUT 300)
+set_tests_properties(lmp_bondgran_ucs_restart PROPERTIES FIXTURES_REQUIRED lmp_bondgran_ucs_half)
+lmp_ranks(lmp_bondgran_ucs_restart 2)
+# bond_write / bond_create file: bonds written after bonding (run 0), read in a fresh deck
+# on 2 ranks: the same bond count and response as the run that bonded (check_ucs.py
+# reload); also from a list of tags only, and from the file LIGGGHTS wrote (the same format)
+poresp_deck_test(NAME lmp_bondgran_bonds_save EXE lmp-poresp DECK bond_ucs.in NP 1 CHECK ${BG}/check_ucs.py
+                 FILES ${LMP_UCS_FILES} VARS nsteps=0 bwrite=ucs.bonds CHECK_ARGS bondfile TIMEOUT 120)
+set_tests_properties(lmp_bondgran_bonds_save PROPERTIES FIXTURES_SETUP lmp_bondgran_bonds_save)
+foreach(f ucs ucs_tags)
+  poresp_deck_test(NAME lmp_bondgran_bonds_load_${f} EXE lmp-poresp DECK bond_ucs.in NP 2 CHECK ${BG}/check_ucs.py
+                   FILES ${LMP_UCS_FILES} VARS "bcreate=file ${CASES}/lmp_bondgran_bonds_save/${f}.bonds"
+                   CHECK_ARGS reload ${CASES}/lmp_bondgran_ucs_np1 TIMEOUT 300)
+  set_tests_properties(lmp_bondgran_bonds_load_${f} PROPERTIES
+                       FIXTURES_REQUIRED "lmp_bondgran_bonds_save;lmp_bondgran_ucs_np1")
+  lmp_ranks(lmp_bondgran_bonds_load_${f} 2)
+endforeach()
+poresp_deck_test(NAME lmp_bondgran_bonds_from_liggghts EXE lmp-poresp DECK bond_ucs.in NP 2 CHECK ${BG}/check_ucs.py
+                 FILES ${LMP_UCS_FILES} VARS "bcreate=file ${CASES}/bondgran_bonds_save/ucs.bonds"
+                 CHECK_ARGS reload ${CASES}/lmp_bondgran_ucs_np1 TIMEOUT 300)
+set_tests_properties(lmp_bondgran_bonds_from_liggghts PROPERTIES
+                     FIXTURES_REQUIRED "bondgran_bonds_save;lmp_bondgran_ucs_np1")
+lmp_ranks(lmp_bondgran_bonds_from_liggghts 2)
+
+# strength scatter (bond_stretch.in: unittest/bondgran/stretch.in in LAMMPS form): the drawn
+# sigma_t and coh of all 3808 bonds have the distribution's mean and sd (5 standard errors,
+# check_stretch.py dist); 2 ranks break the same bonds at the same steps with the same
+# strengths as 1, and so does LIGGGHTS (check_stretch.py same: the lists equal exactly)
+foreach(d normal weibull)
+  if(d STREQUAL normal)
+    set(sv "strength=strength normal sigma_t_sd 5e6 coh_sd 1e7")
+    set(sc 2e7 5e6 4e7 1e7)
+  else()
+    set(sv "strength=strength weibull weibull_m 3")
+    set(sc 2e7 3 4e7 3)
+  endif()
+  poresp_deck_test(NAME lmp_bondgran_strength_${d} EXE lmp-poresp DECK bond_stretch.in NP 1
+                   CHECK ${BG}/check_stretch.py VARS ${sv} FILES ${BG}/ucs.data CHECK_ARGS dist ${d} ${sc} TIMEOUT 120)
+  set_tests_properties(lmp_bondgran_strength_${d} PROPERTIES FIXTURES_SETUP lmp_bondgran_strength_${d})
+  poresp_deck_test(NAME lmp_bondgran_strength_${d}_np2 EXE lmp-poresp DECK bond_stretch.in NP 2
+                   CHECK ${BG}/check_stretch.py VARS ${sv} FILES ${BG}/ucs.data
+                   CHECK_ARGS same ${CASES}/lmp_bondgran_strength_${d} TIMEOUT 120)
+  set_tests_properties(lmp_bondgran_strength_${d}_np2 PROPERTIES FIXTURES_REQUIRED lmp_bondgran_strength_${d})
+  lmp_ranks(lmp_bondgran_strength_${d}_np2 2)
+  add_test(NAME lmp_bondgran_strength_${d}_vs_liggghts
+           COMMAND ${PORESP_PYTHON} ${BG}/check_stretch.py same ${CASES}/bondgran_strength_${d}
+           WORKING_DIRECTORY ${CASES}/lmp_bondgran_strength_${d})
+  set_tests_properties(lmp_bondgran_strength_${d}_vs_liggghts PROPERTIES
+                       FIXTURES_REQUIRED "lmp_bondgran_strength_${d};bondgran_strength_${d}"
+                       ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
+endforeach()
+
+# rolling resistance (pair_coeff mu_r) of an unbonded contact: couple mu_r R* F_n, none by
+# default (bond_rolling.in: unittest/bondgran/rolling.in in LAMMPS form, check_rolling.py)
+poresp_deck_test(NAME lmp_bondgran_rolling EXE lmp-poresp DECK bond_rolling.in CHECK ${BG}/check_rolling.py
+                 VARS mu_r=0.1 CHECK_ARGS 0.1 TIMEOUT 120)
+poresp_deck_test(NAME lmp_bondgran_rolling_off EXE lmp-poresp DECK bond_rolling.in CHECK ${BG}/check_rolling.py
+                 VARS mu_r=0 CHECK_ARGS 0 TIMEOUT 120)
+
+# crack records across a restart (bond_cracks_restart.in: unittest/bondgran/cracks_restart.in
+# on bond_ucs.in, 'clear' between): the CSV continued, never wiped, the VTK files cumulative
+poresp_deck_test(NAME lmp_bondgran_cracks_restart EXE lmp-poresp DECK bond_cracks_restart.in
+                 CHECK ${BG}/check_cracks.py FILES bond_ucs.in ${LMP_UCS_FILES} TIMEOUT 300)
+
+# The UCS rig as users run it: examples/ucs/ucs_lammps.in (the LAMMPS form of ucs.in) on the
+# random rig prism of unittest/specimen (specimen_make_rigprism, ~460 grains, boundary m m m,
+# stop at the post-peak drop) against ucs.in on LIGGGHTS on the same specimen: peak within 2%
+# (check_ucs_peak.py; rig_ucs itself is DISABLED for its strain gauges, not for the peak).
+set(RP ${CASES}/specimen_make_rigprism)
+set(RIGVARS data=${RP}/prism.data spec=${RP}/prism_spec.in)
+poresp_deck_test(NAME lmp_rig_ucs_liggghts DECK ${PROJECT_SOURCE_DIR}/examples/ucs/ucs.in VARS ${RIGVARS} TIMEOUT 300)
+set_tests_properties(lmp_rig_ucs_liggghts PROPERTIES FIXTURES_REQUIRED rig_prism FIXTURES_SETUP lmp_rig_ucs_liggghts)
+poresp_deck_test(NAME lmp_rig_ucs EXE lmp-poresp DECK ${PROJECT_SOURCE_DIR}/examples/ucs/ucs_lammps.in VARS ${RIGVARS}
+                 CHECK check_ucs_peak.py CHECK_ARGS ${CASES}/lmp_rig_ucs_liggghts 0.02 TIMEOUT 300)
+set_tests_properties(lmp_rig_ucs PROPERTIES FIXTURES_REQUIRED "rig_prism;lmp_rig_ucs_liggghts")
+poresp_deck_test(NAME lmp_rig_ucs_np2 EXE lmp-poresp DECK ${PROJECT_SOURCE_DIR}/examples/ucs/ucs_lammps.in NP 2
+                 VARS ${RIGVARS} CHECK check_ucs_peak.py CHECK_ARGS ${CASES}/lmp_rig_ucs_liggghts 0.02 TIMEOUT 300)
+set_tests_properties(lmp_rig_ucs_np2 PROPERTIES FIXTURES_REQUIRED "rig_prism;lmp_rig_ucs_liggghts")
+lmp_ranks(lmp_rig_ucs_np2 2)
