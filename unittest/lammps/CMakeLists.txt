@@ -275,7 +275,8 @@ poresp_deck_test(NAME lmp_bondgran_cracks_restart EXE lmp-poresp DECK bond_crack
 # The UCS rig as users run it: examples/ucs/ucs_lammps.in (the LAMMPS form of ucs.in) on the
 # random rig prism of unittest/specimen (specimen_make_rigprism, ~460 grains, boundary m m m,
 # stop at the post-peak drop) against ucs.in on LIGGGHTS on the same specimen: peak within 2%
-# (check_ucs_peak.py; rig_ucs itself is DISABLED for its strain gauges, not for the peak).
+# (check_ucs_peak.py; ucs.in has the cluster gauges of fix bond/gran/cluster, which LAMMPS
+# lacks, so ucs_lammps.in keeps the band means: the peak does not depend on them).
 set(RP ${CASES}/specimen_make_rigprism)
 set(RIGVARS data=${RP}/prism.data spec=${RP}/prism_spec.in)
 poresp_deck_test(NAME lmp_rig_ucs_liggghts DECK ${PROJECT_SOURCE_DIR}/examples/ucs/ucs.in VARS ${RIGVARS} TIMEOUT 300)
