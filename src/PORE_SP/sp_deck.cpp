@@ -157,6 +157,9 @@ void parse(int narg, const char *const *arg, Deck &d)
     } else if (is("traction")) {
       need(1);
       P.traction = choice(kw, v, "yes", "no");
+    } else if (is("force")) {
+      need(1);
+      P.adjoint = !choice(kw, v, "gradient", "adjoint");
     } else if (is("surface_scale")) {
       need(1);
       const bool aut = !std::strcmp(v, "auto");
@@ -184,6 +187,7 @@ void parse(int narg, const char *const *arg, Deck &d)
     iarg += used;
   }
   if (have_h && have_hod) fail("give either h or h_over_d, not both");
+  if (P.adjoint && P.geometry_tol > 0.0) fail("force adjoint needs geometry_tol 0 (a new geometry at every update)");
   if (have_h) d.h_over_d = 0.0;
   if (P.n0 < 0.0) fail("keyword n0 (initial porosity) is required");
   if (P.k0 < 0.0) fail("keyword permeability is required");

@@ -126,13 +126,19 @@ inline bool invert_moment(const double M[3][3], int dim, double lmin, double Lc[
 // the walls (the pore space the fluid sees), m = 0 / 0.5 / 1: Skempton's B in the six-wall
 // box -2.3 / 0.0 / +2.3%; the coarse Terzaghi column (H/d 18) 5.0 / 4.3 / 4.2% of p0,
 // the fine one (H/d 37) 2.5 / 2.6 / 3.4%. Hence halfway. Zero strain for a rigid
-// translation of pack and walls (unit test WallImagesRigidTranslation).
+// translation of pack and walls (unit test WallImagesRigidTranslation). With force
+// adjoint the images' share of the fluid's work is the wall's load, and that is
+// (p - p_ref) A only with the exact mirror (m = 1: 0.97-1.10 A; m = 0.5: 0.72-0.82 A;
+// unit test Adjoint.FaceLoads), so the adjoint form uses m = 1.
 const double WALL_IMAGE_MIRROR = 0.5;
 
 struct Plane {
   int axis;
   double pos;
   double du;
+  double mirror;  // m above
+  Plane() : axis(0), pos(0.0), du(0.0), mirror(WALL_IMAGE_MIRROR) {}
+  Plane(int a, double p, double d, double m = WALL_IMAGE_MIRROR) : axis(a), pos(p), du(d), mirror(m) {}
 };
 
 // Symmetric 3 x 3 matrices as their upper triangle (00, 01, 02, 11, 12, 22).
@@ -332,7 +338,7 @@ inline void mirror_term(const double *xi, const double *ui, const double *xj, co
   acc[0] -= a0 * r0; acc[1] -= a0 * r1; acc[2] -= a0 * r2;
   acc[3] -= a1 * r1; acc[4] -= a1 * r2; acc[5] -= a2 * r2;
   double um[3] = {uj[0], uj[1], (dim == 3) ? uj[2] : 0.0};
-  um[pl.axis] = pl.du + WALL_IMAGE_MIRROR * (pl.du - um[pl.axis]);
+  um[pl.axis] = pl.du + pl.mirror * (pl.du - um[pl.axis]);
   const double d0 = um[0] - ui[0], d1 = um[1] - ui[1], d2 = um[2] - ((dim == 3) ? ui[2] : 0.0);
   acc[6] += d0 * a0; acc[7] += d0 * a1; acc[8] += d0 * a2;
   acc[9] += d1 * a0; acc[10] += d1 * a1; acc[11] += d1 * a2;
@@ -624,6 +630,70 @@ inline void half_force_terms(const HalfPairList &L, const double *xs, const doub
     const double f = -2.0 * om[i];
     double *gi = ga + 6 * static_cast<size_t>(i);
     gi[3] *= f; gi[4] *= f; gi[5] *= f;
+  }
+}
+
+// The fluid force as the transpose of the strain measure (keyword force adjoint): with
+// the weights q_i = alpha Omega^_i (u_i - p_ref), F = D^T q, where D is the corrected
+// divergence of half_divergence_diag: the pairs, eps_i += Omega_k (du_k - du_i).(L_i v),
+// and the wall images, eps_a += (du_b' - du_a).(L_a a_b') with du_b' = du_b along the
+// plane and (1 + m) du_w - m du_b,n across it (m = Plane::mirror). The fluid's work
+// sum q_i deps_i then equals sum F.du for every displacement, so the coupled stiffness
+// -D^T (q/S) D is symmetric: no mode can draw energy from the coupling (the difference
+// gradient has an asymmetric part that grows oscillations in soft skeletons).
+// Ls (6, upper) and q of owned and ghosts; F (3 per owned) is added to. Every owned end
+// of a term is summed on its own rank (a ghost row a lends its term to owned b here),
+// so no reverse communication. wallF[p] += the force on plane p along its axis, from
+// the owned rows.
+inline void half_adjoint_force(const HalfPairList &L, const double *xs, const double *om, const double *q,
+                               const double *Ls, int dim, const Plane *planes, int nplanes, const Kernel &kern,
+                               double *F, double *wallF)
+{
+  const int nl = L.nlocal;
+  const int *jj = L.j.data();
+  const double *gg = L.g.data();
+  for (int i = 0; i < nl; ++i) {
+    const double *xi = xs + 3 * i;
+    const int mm = L.mid[i], e = L.first[i + 1];
+    for (int m = L.first[i]; m < e; ++m) {
+      const int k = jj[m];
+      const double g = gg[m];
+      const double v[3] = {g * (xi[0] - xs[3 * k]), g * (xi[1] - xs[3 * k + 1]),
+                           dim == 3 ? g * (xi[2] - xs[3 * k + 2]) : 0.0};
+      double ai[3], ak[3];
+      sym_apply(Ls + 6 * static_cast<size_t>(i), v, ai);
+      sym_apply(Ls + 6 * static_cast<size_t>(k), v, ak);
+      const double wi = q[i] * om[k], wk = q[k] * om[i];
+      for (int d = 0; d < dim; ++d) {
+        const double t = wi * ai[d] + wk * ak[d];
+        F[3 * i + d] -= t;
+        if (m < mm) F[3 * k + d] += t;
+      }
+    }
+  }
+  for (int p = 0; p < nplanes; ++p) {
+    const Plane &pl = planes[p];
+    const double mir = pl.mirror;
+    // image of b in a's row: -q_a b on a, the transposed mirror on b, (1 + m) q_a b_n on the wall
+    auto term = [&](int a, int b) {
+      double r[3], av[3], bv[3];
+      if (!image_vector(xs + 3 * a, xs + 3 * b, om[b], pl, kern, dim, r, av)) return;
+      sym_apply(Ls + 6 * static_cast<size_t>(a), av, bv);
+      const double qa = q[a];
+      if (a < nl) {
+        for (int d = 0; d < dim; ++d) F[3 * a + d] -= qa * bv[d];
+        wallF[p] += (1.0 + mir) * qa * bv[pl.axis];
+      }
+      if (b < nl)
+        for (int d = 0; d < dim; ++d) F[3 * b + d] += (d == pl.axis ? -mir : 1.0) * qa * bv[d];
+    };
+    for_image_pairs(L, xs, pl.axis, pl.pos, kern.support(), [&](int a, int b) {
+      if (a < nl) term(a, b);
+    });
+    // the ghost rows' images of owned b (their owners add the rows' own terms)
+    for (int b = 0; b < nl; ++b)
+      for (int m = L.cfirst[b]; m < L.cfirst[b + 1]; ++m)
+        if (L.cj[m] >= nl) term(L.cj[m], b);
   }
 }
 

@@ -168,10 +168,12 @@ void FullGeometry::strain(Update &u, const Frame &f, Comm &c)
     u.frozen_.Ls_.resize(6 * static_cast<size_t>(nl));
     u.frozen_.diagsum_.resize(nl);
   }
+  if (P.adjoint) u.lsx.resize(6 * static_cast<size_t>(u.nall));
   DivOut out{u.div.data(),  u.diag.data(), u.Lf.data(), u.lam.data(), u.shep.data(), u.mtr.data(),
-             keep ? u.frozen_.Ls_.data() : nullptr, keep ? u.frozen_.diagsum_.data() : nullptr};
+             keep ? u.frozen_.Ls_.data() : (P.adjoint ? u.lsx.data() : nullptr),
+             keep ? u.frozen_.diagsum_.data() : nullptr};
   SP_SWEEP(P.simd, half_divergence_diag, u.pairs, u.xs.data(), u.om.data(), u.disp.data(), P.dim,
-           f.walls.data(), static_cast<int>(f.walls.size()), u.kern_,
+           u.planes_.data(), static_cast<int>(u.planes_.size()), u.kern_,
            P.kozeny ? u.kap.data() : nullptr, u.ss.data(), u.acc.data(), out);
   u.omh.resize(nl);
   u.psi.resize(nl);
@@ -788,26 +790,27 @@ void Update::wall_pressures(const Frame &f, double *const *rows, Comm &c)
   // per wall: sum Omega^ u, sum Omega^, sum Omega^ alpha^2/S_s, sum Omega^ u extrapolated
   // to the plane with the corrected gradient
   const size_t nw = f.walls.size();
-  std::vector<double> q(4 * nw, 0.0);
+  std::vector<double> q(5 * nw, 0.0);
   for (size_t k = 0; k < nw; ++k) {
     const Plane &w = f.walls[k];
     for (int i = 0; i < nlocal; ++i) {
       if (!f.active[i]) continue;
       if (std::fabs(f.x[3 * i + w.axis] - w.pos) > 2.0 * f.radius[i]) continue;
       const double ga = (omh[i] > 0.0) ? -fint[3 * i + w.axis] / omh[i] : 0.0;  // du/dx_axis
-      q[4 * k] += omh[i] * u[i];
-      q[4 * k + 1] += omh[i];
-      q[4 * k + 2] += omh[i] * P_.alpha * P_.alpha / P_.storage(rows[i][COL_N]);
-      q[4 * k + 3] += omh[i] * (u[i] + ga * (w.pos - f.x[3 * i + w.axis]));
+      q[5 * k] += omh[i] * u[i];
+      q[5 * k + 1] += omh[i];
+      q[5 * k + 4] += f.x[3 * i + w.axis] - w.pos;  // (the body's side of the plane)
+      q[5 * k + 2] += omh[i] * P_.alpha * P_.alpha / P_.storage(rows[i][COL_N]);
+      q[5 * k + 3] += omh[i] * (u[i] + ga * (w.pos - f.x[3 * i + w.axis]));
     }
   }
-  if (nw) c.sum(q.data(), static_cast<int>(4 * nw));
+  if (nw) c.sum(q.data(), static_cast<int>(5 * nw));
   wall_p_.assign(nw, P_.p_ref);
   wall_k_.assign(nw, 0.0);
   for (size_t k = 0; k < nw; ++k)
-    if (q[4 * k + 1] > 0.0) {
-      wall_p_[k] = q[4 * k] / q[4 * k + 1];
-      wall_k_[k] = q[4 * k + 2] / q[4 * k + 1] / P_.h;
+    if (q[5 * k + 1] > 0.0) {
+      wall_p_[k] = q[5 * k] / q[5 * k + 1];
+      wall_k_[k] = q[5 * k + 2] / q[5 * k + 1] / P_.h;
     }
   if (P_.mode == MODE_DRAINED) wall_k_.assign(nw, 0.0);  // the water flows away: no stiffness
   // A drained wall takes the pressure its grains' field extrapolates to at its plane: its
@@ -820,9 +823,39 @@ void Update::wall_pressures(const Frame &f, double *const *rows, Comm &c)
   for (const DrainedPlane &d : f.drained_walls)
     for (size_t k = 0; k < nw; ++k)
       if (f.walls[k].axis == d.axis && f.walls[k].pos == d.pos) {
-        wall_p_[k] = q[4 * k + 1] > 0.0 ? q[4 * k + 3] / q[4 * k + 1] : d.value;
+        wall_p_[k] = q[5 * k + 1] > 0.0 ? q[5 * k + 3] / q[5 * k + 1] : d.value;
         wall_k_[k] = 0.0;
       }
+  // force adjoint: the wall takes the transposed strain's force on it (the images' share
+  // of the fluid's work), as the pressure that pushes its area away from the body
+  if (P_.adjoint)
+    for (size_t k = 0; k < nw && k < wall_fadj_.size(); ++k)
+      if (k < f.wall_area.size() && f.wall_area[k] > 0.0)
+        wall_p_[k] = P_.p_ref + (q[5 * k + 4] < 0.0 ? 1.0 : -1.0) * wall_fadj_[k] / f.wall_area[k];
+}
+
+// force adjoint: F = D^T q with q_i = alpha Omega^_i (u_i - p_ref) (half_adjoint_force),
+// into fadj; the strain correction and the weights of the ghosts come first
+void Update::adjoint_force(const Frame &f, Comm &c)
+{
+  qw.assign(nall, 0.0);
+  for (int i = 0; i < nlocal; ++i)
+    if (f.active[i]) qw[i] = P_.alpha * vscale_ * omh[i] * (u[i] - P_.p_ref);
+  c.forward(qw.data(), 1);
+  // 6 values per atom in two forward calls of 3 (the hosts size their buffers for 3)
+  std::vector<double> half(3 * static_cast<size_t>(nall));
+  for (int h = 0; h < 2; ++h) {
+    for (int i = 0; i < nlocal; ++i)
+      for (int d = 0; d < 3; ++d) half[3 * i + d] = lsx[6 * i + 3 * h + d];
+    c.forward(half.data(), 3);
+    for (int i = nlocal; i < nall; ++i)
+      for (int d = 0; d < 3; ++d) lsx[6 * i + 3 * h + d] = half[3 * i + d];
+  }
+  fadj.assign(3 * static_cast<size_t>(nlocal), 0.0);
+  wall_fadj_.assign(f.walls.size(), 0.0);
+  half_adjoint_force(pairs, xs.data(), om.data(), qw.data(), lsx.data(), P_.dim, planes_.data(),
+                     static_cast<int>(planes_.size()), kern_, fadj.data(), wall_fadj_.data());
+  if (!wall_fadj_.empty()) c.sum(wall_fadj_.data(), static_cast<int>(wall_fadj_.size()));
 }
 
 Status Update::forces(const Frame &f, double *const *rows, Comm &c, bool scale)
@@ -830,6 +863,7 @@ Status Update::forces(const Frame &f, double *const *rows, Comm &c, bool scale)
   Geometry &geo = frozen_now_ ? static_cast<Geometry &>(frozen_) : static_cast<Geometry &>(full_);
   geo.force_terms(*this);
   traction_normalisation(f, c, scale);
+  if (P_.adjoint) adjoint_force(f, c);  // (it carries the traction itself: no psi term)
   force_.assign(3 * static_cast<size_t>(nlocal), 0.0);
   double bad = 0.0;
   const double wg[3] = {P_.rho_f * P_.g[0], P_.rho_f * P_.g[1], P_.rho_f * P_.g[2]};
@@ -841,7 +875,7 @@ Status Update::forces(const Frame &f, double *const *rows, Comm &c, bool scale)
       // centre: extrapolated with the corrected gradient, G = -fint / Omega^ (exact for a
       // linear field, which then gives no net force on a closed body)
       double t = 0.0;
-      if (psi[i] > 0.0) {
+      if (psi[i] > 0.0 && !P_.adjoint) {
         const double an = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
         const double gr = (an > 0.0 && omh[i] > 0.0)
                               ? -(fint[3 * i] * a[0] + fint[3 * i + 1] * a[1] + fint[3 * i + 2] * a[2]) / (omh[i] * an)
@@ -850,7 +884,7 @@ Status Update::forces(const Frame &f, double *const *rows, Comm &c, bool scale)
       }
       const double ta[3] = {t * (a[0] - abar[0]), t * (a[1] - abar[1]), t * (a[2] - abar[2])};
       for (int d = 0; d < P_.dim; ++d)
-        F[d] = vscale_ * fint[3 * i + d] + C[d][0] * ta[0] + C[d][1] * ta[1] + C[d][2] * ta[2] - vol[i] * wg[d];
+        F[d] = (P_.adjoint ? fadj[3 * i + d] : vscale_ * fint[3 * i + d]) + C[d][0] * ta[0] + C[d][1] * ta[1] + C[d][2] * ta[2] - vol[i] * wg[d];
       if (!(std::isfinite(rows[i][COL_P]) && std::isfinite(F[0]) && std::isfinite(F[1]) && std::isfinite(F[2])))
         bad += 1.0;
       rows[i][COL_OMEGA] = vscale_ * omh[i];
@@ -874,8 +908,18 @@ Status Update::forces(const Frame &f, double *const *rows, Comm &c, bool scale)
 
 /* ---------------------------------------------------------------------- */
 
+// The walls of the strain images: the frame's, with the exact mirror for force adjoint
+// (sp_sweeps.h: WALL_IMAGE_MIRROR).
+void Update::set_planes(const Frame &f)
+{
+  planes_ = f.walls;
+  if (P_.adjoint)
+    for (Plane &p : planes_) p.mirror = 1.0;
+}
+
 Status Update::prepare(const Frame &f, double *const *rows, Comm &c)
 {
+  set_planes(f);
   frozen_.invalidate();
   frozen_now_ = false;
   since_calibration_ = 0;
@@ -895,6 +939,7 @@ Status Update::prepare(const Frame &f, double *const *rows, Comm &c)
 
 Status Update::advance(const Frame &f, double *const *rows, double dt, Comm &c)
 {
+  set_planes(f);
   frozen_now_ = P_.geometry_tol > 0.0 && frozen_.usable(*this, f, c);
   if (!frozen_now_) {
     refresh(f, rows, c);

@@ -22,6 +22,9 @@
 //   force      F_i = -Omega^_i L_i G_i                  (corrected difference gradient)
 //                    + psi_i (u_i - p_ref) C (a_i - a~)  (traction at detected surfaces)
 //                    - V_i rho_f g                       (Archimedes)
+//              or, keyword force adjoint, F = D^T (alpha Omega^ (u - p_ref)) - V rho_f g:
+//              the strain's transpose, whose coupling stiffness is symmetric (no energy
+//              drawn from it: stable undrained loading of soft, fracturing skeletons)
 #ifndef PORESP_SP_UPDATE_H
 #define PORESP_SP_UPDATE_H
 
@@ -78,6 +81,7 @@ struct Params {
   double p_ref = 0.0;             // exterior pressure (at the origin, with gravity) [Pa]
   double p_cav = -std::numeric_limits<double>::infinity();
   bool traction = true;           // surface traction on detected surface grains
+  bool adjoint = false;           // force adjoint: F = D^T q, the strain's transpose (no traction term)
   double surface_scale = -1.0;    // < 0: closed-body normalisation, else this factor
   double surf_lo = 0.55, surf_hi = 0.75;  // psi = 1 below, 0 above (eigenvalue of M)
   double geometry_tol = 0.0;      // frozen geometry (0: new geometry at every update)
@@ -226,6 +230,8 @@ class Update {
   // stress servo counts it with its contacts' stiffness, or the fluid's delayed push
   // makes it overshoot (water: alpha^2/S_s ~ 15 GPa, above the contacts').
   const std::vector<double> &wall_stiffness() const { return wall_k_; }
+  // force adjoint: the transposed strain's force on each wall along its axis [N]
+  const std::vector<double> &wall_adjoint_force() const { return wall_fadj_; }
   double body_volume() const { return vbody_; }
   double interior_solid_fraction() const { return phi_int_; }
   double laplacian_scale() const { return mbar_; }
@@ -260,6 +266,8 @@ class Update {
   std::vector<double> u;         // working pressure p - rho_f g.x, owned + ghost (forwarded)
   std::vector<double> fint, asurf;  // interior force, surface vectors (3 per owned)
   std::vector<double> ga;        // force sweep scratch (6 per owned)
+  std::vector<double> lsx, qw;   // force adjoint: strain correction (6) and weights, owned + ghost
+  std::vector<double> fadj;      // force adjoint: D^T q (3 per owned)
   double C[3][3];                // traction normalisation (closed-body identity)
   double abar[3];                // mean surface vector of the detected surface
 
@@ -274,10 +282,12 @@ class Update {
   std::vector<double> xbuild_;
   std::vector<int> free_;
   std::vector<ImageTerm> img_;
-  std::vector<WallMomentTerm> wmom_;  // first-moment terms of the drained walls' rows
+  std::vector<WallMomentTerm> wmom_;
+  std::vector<Plane> planes_;         // the frame's walls for the strain images (m: Plane)  // first-moment terms of the drained walls' rows
   std::vector<double> lap_;
   std::vector<double> force_;    // fluid force of the owned, 3 per particle
   std::vector<double> wall_p_, wall_k_;
+  std::vector<double> wall_fadj_;  // force adjoint: the fluid's force on each wall along its axis [N]
   double vbody_ = 0.0;   // the body's bulk volume (traction, force normalisation)
   double phi_int_ = 0.0; // interior solid fraction
   double mbar_ = 1.0;    // interior mean of tr M / dim (Laplacian scale)
@@ -299,6 +309,8 @@ class Update {
   void calibrate(const Frame &f, Comm &c);
   void wall_pressures(const Frame &f, double *const *rows, Comm &c);
   Status forces(const Frame &f, double *const *rows, Comm &c, bool scale);
+  void adjoint_force(const Frame &f, Comm &c);
+  void set_planes(const Frame &f);
   void working_pressure(const Frame &f, double *const *rows, Comm &c);
   void pressure_bounds(const Frame &f, double *const *rows);
   Status drained_state(const Frame &f, double *const *rows);

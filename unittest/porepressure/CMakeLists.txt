@@ -3,6 +3,7 @@ poresp_unit_test(sp_kernel test_kernel.cpp)
 poresp_unit_test(sp_operators test_operators.cpp)
 poresp_unit_test(sp_update test_update.cpp ${PROJECT_SOURCE_DIR}/src/PORE_SP/sp_update.cpp)
 poresp_unit_test(sp_mode test_mode.cpp ${PROJECT_SOURCE_DIR}/src/PORE_SP/sp_update.cpp)
+poresp_unit_test(sp_adjoint test_adjoint.cpp ${PROJECT_SOURCE_DIR}/src/PORE_SP/sp_update.cpp)
 poresp_unit_test(sp_deck test_deck.cpp ${PROJECT_SOURCE_DIR}/src/PORE_SP/sp_deck.cpp)
 target_compile_definitions(sp_update PRIVATE PORESP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

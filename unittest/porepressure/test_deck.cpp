@@ -69,6 +69,12 @@ TEST(Deck, WhatEachKeywordSets)
   ASSERT_EQ(d.walls.size(), 1u);
   EXPECT_TRUE(d.walls[0].drained);
   EXPECT_EQ(d.walls[0].p.var, "pw");
+  Deck a;
+  ASSERT_EQ(parse("n0 0.3 permeability 2e-12 force adjoint", a), "");
+  EXPECT_TRUE(a.P.adjoint);
+  Deck g;
+  ASSERT_EQ(parse("n0 0.3 permeability 2e-12 force gradient", g), "");
+  EXPECT_FALSE(g.P.adjoint);
 }
 
 TEST(Deck, Defaults)
@@ -82,6 +88,7 @@ TEST(Deck, Defaults)
   EXPECT_EQ(d.P.k_cap, 100.0 * 1e-15);  // k_max defaults to 100 k0
   EXPECT_FALSE(d.P.kozeny);
   EXPECT_TRUE(d.P.traction);
+  EXPECT_FALSE(d.P.adjoint);  // force gradient
   EXPECT_LT(d.P.surface_scale, 0.0);  // auto
   EXPECT_EQ(d.P.geometry_tol, 0.0);
   EXPECT_TRUE(d.gravity_fix.empty());
@@ -112,6 +119,8 @@ TEST(Deck, ErrorTexts)
   EXPECT_EQ(err("nosuch 1"), "unknown keyword 'nosuch'");
   EXPECT_EQ(err("traction maybe"), "traction must be yes or no");
   EXPECT_EQ(err("simd fast"), "simd must be auto or off");
+  EXPECT_EQ(err("force sum"), "force must be gradient or adjoint");
+  EXPECT_EQ(err("force adjoint geometry_tol 0.05"), "force adjoint needs geometry_tol 0 (a new geometry at every update)");
   EXPECT_EQ(err("h 1e-3 h_over_d 1.5"), "give either h or h_over_d, not both");
   EXPECT_EQ(err("cavitation 1e3"), "cavitation pressure must not exceed p_ref");
   EXPECT_EQ(err("k_max 1e-16"), "k_max must not be below the permeability");
