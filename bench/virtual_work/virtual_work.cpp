@@ -1,16 +1,19 @@
 // Virtual-work check of the fluid force against the strain measure (bench/virtual_work/run.sh):
 // trials 0, 1 random grain displacements of 1e-9 m, trial 2 an affine dilation of 1e-7.
+// Usage: virtual_work gradient|adjoint
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include "sp_testpack.h"
 using namespace PoreSP; using namespace PoreSPTest;
-int main() {
+int main(int argc, char **argv) {
+  const bool adj = argc > 1 && !std::strcmp(argv[1], "adjoint");
   TestPack base = random_pack(1500, 0.5e-3, 0.58, 31);
   double d = 0; for (double r : base.r) d += 2 * r; d /= base.r.size();
   for (int noise = 0; noise < 3; ++noise)
   for (int trial = 0; trial < 3; ++trial) {
     TestPack p = base;
-    Params P; P.h = 1.2 * d; P.n0 = 0.15; P.k0 = 1e-30; P.Kf = 2.2e9;
+    Params P; P.h = 1.2 * d; P.n0 = 0.15; P.k0 = 1e-30; P.Kf = 2.2e9; P.adjoint = adj;
     Update up(P);
     Frame f = p.frame(2.0 * P.h);
     std::mt19937 rng(100 + trial); std::normal_distribution<double> N(0, 1);
@@ -29,7 +32,7 @@ int main() {
     up.advance(f, p.rows.data(), 1e-9, p.comm);
     for (int i = 0; i < p.n(); ++i) { const double de = p.store[i][COL_EPSV] - e0[i];
       Wp += om[i] * pold[i] * de; Wabs += std::fabs(om[i] * pold[i] * de); }
-    printf("noise %d trial %d (%s): W_force %.6g  W_pdV %.6g  diff/|sum| %.3g\n", noise, trial,
+    printf("%s noise %d trial %d (%s): W_force %.6g  W_pdV %.6g  diff/|sum| %.3g\n", adj ? "adjoint " : "gradient", noise, trial,
            trial == 2 ? "affine" : "random", WF, Wp, (WF - Wp) / Wabs);
   }
 }

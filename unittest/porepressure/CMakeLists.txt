@@ -258,6 +258,23 @@ set_tests_properties(pp_buoyancy PROPERTIES FIXTURES_REQUIRED "gravity_dry;gravi
 set(BG ${PROJECT_SOURCE_DIR}/unittest/bondgran)
 poresp_deck_test(NAME pp_fragment DECK fragment.in FILES ${BG}/ucs.data ${BG}/ucs_spec.in
                  CHECK check_fragment.py CHECK_ARGS 4e-3)
+# ... and with force adjoint (the transposed strain): the split runs through as well; and
+# before it splits (2000 steps, 5 MPa, free faces, every grain loaded by the transposed
+# strain of its neighbours and of the ghost rows) 2 ranks give the fields and forces of 1
+# to 1e-9
+poresp_deck_test(NAME pp_fragment_adjoint DECK fragment.in FILES ${BG}/ucs.data ${BG}/ucs_spec.in
+                 VARS "ppextra=force adjoint" CHECK check_fragment.py CHECK_ARGS 4e-3)
+foreach(np 1 2)
+  poresp_deck_test(NAME pp_adjoint_np${np} DECK fragment.in NP ${np} FILES ${BG}/ucs.data ${BG}/ucs_spec.in
+                   VARS "ppextra=force adjoint" nrun=2000)
+  set_tests_properties(pp_adjoint_np${np} PROPERTIES FIXTURES_SETUP pp_adjoint_np${np})
+endforeach()
+add_test(NAME pp_adjoint_mpi
+         COMMAND ${PORESP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py
+                 ${CASES}/pp_adjoint_np1 final.txt 1e-9 f_pp[1] f_pp[5],f_pp[6],f_pp[7]
+         WORKING_DIRECTORY ${CASES}/pp_adjoint_np2)
+set_tests_properties(pp_adjoint_mpi PROPERTIES FIXTURES_REQUIRED "pp_adjoint_np1;pp_adjoint_np2"
+                     ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
 
 # Restart in the middle of the diffusion run, on 1 and 2 ranks
 foreach(np 1 2)
