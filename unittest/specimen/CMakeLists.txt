@@ -191,6 +191,18 @@ poresp_deck_test(NAME rig_compaction_sealed DECK ${EX}/triaxial/triaxial.in NP 1
                  VARS data=${RP}/prism.data spec=${RP}/prism_spec.in sig3=1e7 p0=5e6 fluid=${EX}/triaxial/sealed.inc
                  CHECK_ARGS compaction 5e6 ${CASES}/rig_mode_drained 0.2 TIMEOUT 600)
 set_tests_properties(rig_compaction_sealed PROPERTIES FIXTURES_REQUIRED "rig_prism;rig_mode_drained")
+# Strength against strain rate, drained to the cavitation cap (saturated-rock issue, items
+# 2 and 4; examples/triaxial/rate_series.py): the jacketed rig, drained ends, kratio 50,
+# sigma3 3 MPa, p0 1 MPa, force adjoint, rates by time scaling (k 1e-13 and 1e-15 at erate
+# 2: nominal Pi 6e-4 and 5e-2). Asserted: the slow run within 5% of the dry rig at
+# sigma3 - p0 (measured +1.8%), the fast one above it by more than 10% and, its mean p at
+# the peak at p_cav, within 10% of the dry rig at sigma3 - p_cav (measured 15.97 against
+# 16.02 MPa). The full series: doc/validation_porepressure.md.
+add_test(NAME rig_rate_series
+         COMMAND ${CMAKE_COMMAND} -E env LIGGGHTS=$<TARGET_FILE:liggghts-poresp>
+                 ${PORESP_PYTHON} ${EX}/triaxial/rate_series.py --out ${CASES}/rig_rate_series --spec ${RP}
+                 --perms 1e-13,1e-15 --jobs 2 --check --cap-reached)
+set_tests_properties(rig_rate_series PROPERTIES FIXTURES_REQUIRED rig_prism TIMEOUT 1800 PROCESSORS 2)
 # the envelope on the UCS prism: triaxial at the same three confinements (sigma3 held within
 # 2%), then the Mohr-Coulomb fit of the peaks: phi in [20, 50] deg and a relative rms residual
 # <= 3% (a bonded-particle envelope is slightly concave; a confinement that is not applied
