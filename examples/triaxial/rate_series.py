@@ -93,7 +93,7 @@ def analyse(a, name):
     kp = int(np.argmax(q))
     r = dict(name=name, peak=float(q[kp]), eps_peak=float(ea[kp]))
     if "pp[1]" in s:
-        r.update(p_mean=float(s["pp[1]"][kp]), p_min=float(s["pp[2]"][kp]))
+        r.update(p_mean=float(s["pp[1]"][kp]), p_min=float(s["pp[2]"][kp]), p_max=float(s["pp[3]"][kp]))
     pi = None
     for ln in open(log, errors="replace"):
         m = re.search(r"Pi = erate t_d = ([0-9.eE+-]+)", ln)
@@ -126,16 +126,16 @@ def main():
     rate = [a.erate * a.k_rock / k for k in perms]
     # table
     md = ["| case | k_run [m^2] | Pi (fix) | strain rate for k_rock [1/s] | peak q [MPa] | (q - q_d)/(q_cap - q_d) |"
-          " axial strain at peak | mean p at peak [MPa] | min p [MPa] | wall time [s] |",
-          "|---|---|---|---|---|---|---|---|---|---|"]
+          " axial strain at peak | mean p at peak [MPa] | min p [MPa] | max p [MPa] | wall time [s] |",
+          "|---|---|---|---|---|---|---|---|---|---|---|"]
     for nm, lab in (("drained", "dry at sigma3 - p0"), ("cap", "dry at sigma3 - p_cav")):
         r = res[nm]
         md.append(f"| {nm} ({lab}) | - | - | - | {r['peak'] / 1e6:.2f} | {0 if nm == 'drained' else 1} | "
-                  f"{r['eps_peak']:.4f} | - | - | {times.get(nm, float('nan')):.0f} |")
+                  f"{r['eps_peak']:.4f} | - | - | - | {times.get(nm, float('nan')):.0f} |")
     for r, k, e in zip(runs, perms, rate):
         eta = (r["peak"] - qd) / (qc - qd)
         md.append(f"| {r['name']} | {k:g} | {r['Pi']:.3g} | {e:.3g} | {r['peak'] / 1e6:.2f} | {eta:.2f} | "
-                  f"{r['eps_peak']:.4f} | {r['p_mean'] / 1e6:.2f} | {r['p_min'] / 1e6:.3f} | "
+                  f"{r['eps_peak']:.4f} | {r['p_mean'] / 1e6:.2f} | {r['p_min'] / 1e6:.3f} | {r['p_max'] / 1e6:.1f} | "
                   f"{times.get(r['name'], float('nan')):.0f} |")
     open(os.path.join(a.out, "rate_series.md"), "w").write("\n".join(md) + "\n")
     print("\n".join(md))
@@ -143,26 +143,36 @@ def main():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.4))
     pk = [r["peak"] / 1e6 for r in runs]
-    ax[0].semilogx(rate, pk, "o-", color="C0", label="saturated, jacketed, drained ends")
-    ax[0].axhline(qd / 1e6, color="C2", ls="--", label=f"drained limit (dry at $\\sigma_3 - p_0$ = {(a.sig3 - a.p0) / 1e6:g} MPa)")
-    ax[0].axhline(qc / 1e6, color="C3", ls="--", label=f"cavitation cap (dry at $\\sigma_3 - p_{{cav}}$ = {(a.sig3 - a.pcav) / 1e6:.2f} MPa)")
-    ax[0].set_xlabel(f"axial strain rate [1/s] (rock of k = {a.k_rock:g} m$^2$, by time scaling)")
+    ax[0].semilogx(rate, pk, "o-", color="C0", label="saturated: jacketed, drained ends")
+    ax[0].axhline(qd / 1e6, color="C2", ls="--",
+                  label=f"drained limit: dry at $\\sigma_3 - p_0$ = {(a.sig3 - a.p0) / 1e6:g} MPa")
+    ax[0].axhline(qc / 1e6, color="C3", ls="--",
+                  label=f"cavitation cap: dry at $\\sigma_3 - p_{{cav}}$ = {(a.sig3 - a.pcav) / 1e6:.2f} MPa")
+    lo, hi = min(pk + [qd / 1e6]), max(pk + [qc / 1e6])
+    ax[0].set_ylim(lo - 0.15 * (hi - lo), hi + 0.45 * (hi - lo))
+    ax[0].set_xlabel(f"axial strain rate [1/s] (a rock of k = {a.k_rock:g} m$^2$, by time scaling)")
     ax[0].set_ylabel("peak deviatoric stress q [MPa]")
     ax[0].legend(fontsize=8, loc="upper left")
-    ax[0].set_title(f"dilatancy hardening: $\\sigma_3$ {a.sig3 / 1e6:g} MPa, $p_0$ {a.p0 / 1e6:g} MPa")
+    ax[0].set_title(f"peak strength: $\\sigma_3$ {a.sig3 / 1e6:g} MPa, $p_0$ {a.p0 / 1e6:g} MPa, water")
+    for r, e in zip(runs, rate):
+        if r["Pi"]:
+            ax[0].annotate(f"$\\Pi$ {r['Pi']:.2g}", (e, r["peak"] / 1e6), textcoords="offset points",
+                           xytext=(0, -14), ha="center", fontsize=7)
     ax[1].semilogx(rate, [r["p_mean"] / 1e6 for r in runs], "o-", color="C0", label="mean p at the peak")
-    ax[1].semilogx(rate, [r["p_min"] / 1e6 for r in runs], "s--", color="C1", label="min p at the peak")
-    ax[1].axhline(a.pcav / 1e6, color="C3", ls=":", label="$p_{cav}$")
+    ax[1].semilogx(rate, [r["p_max"] / 1e6 for r in runs], "v-", color="C1", label="max p (a grain) at the peak")
+    ax[1].axhline(a.pcav / 1e6, color="C3", ls=":", label="$p_{cav}$ (the min p of every run)")
     ax[1].axhline(a.p0 / 1e6, color="C2", ls=":", label="$p_0$")
-    ax2 = ax[1].twinx()
-    ax2.semilogx(rate, [100 * r["eps_peak"] for r in runs], "^-", color="C4", label="axial strain at peak")
-    ax2.set_ylabel("axial strain at the peak [%]", color="C4")
+    ax[1].set_yscale("symlog", linthresh=1.0)
     ax[1].set_xlabel("axial strain rate [1/s]")
     ax[1].set_ylabel("pore pressure [MPa]")
-    ax[1].legend(fontsize=8, loc="center left")
-    ax[1].set_title("pore pressure and strain at the peak")
+    ax[1].legend(fontsize=8, loc="upper left")
+    ax[1].set_title("pore pressure at the peak")
+    ax[2].semilogx(rate, [100 * r["eps_peak"] for r in runs], "^-", color="C4")
+    ax[2].set_xlabel("axial strain rate [1/s]")
+    ax[2].set_ylabel("axial strain at the peak [%]")
+    ax[2].set_title("strain to failure")
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "rate_series.png"), dpi=120)
     if not a.check:
