@@ -37,6 +37,8 @@ if [ ! -x "$BUILD/liggghts-poresp" ]; then
 fi
 
 echo "== LIGGGHTS: install PORE_SP into $lig/src"
+# an older PORE_SP there: remove its copies from src/ with its own Install.sh first
+[ -f "$lig/src/PORE_SP/Install.sh" ] && (cd "$lig/src/PORE_SP" && sh Install.sh 0)
 rm -rf "$lig/src/PORE_SP"
 cp -r "$repo/src/PORE_SP" "$lig/src/"
 (cd "$lig/src/PORE_SP" && sh Install.sh 1)

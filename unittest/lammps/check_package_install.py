@@ -7,7 +7,9 @@ STANDARD_PACKAGES list), without compiling LAMMPS:
   containing FIX_CLASS), each file = style = class;
 - every quoted include of the package resolves inside it or to a LAMMPS base header
   that Debian's liblammps-dev installs (the package needs nothing else of LAMMPS);
-- the make build's Install.sh 1 copies the files into src/, Install.sh 0 removes them.
+- the make build's Install.sh 1 copies the files into src/, Install.sh 0 removes them;
+- the script run again on a tree with the make build's copies in src/ replaces them and
+  removes the copies of files the new package no longer has.
 usage: check_package_install.py REPO_ROOT LAMMPS_INCLUDE_DIR"""
 import os
 import re
@@ -69,4 +71,17 @@ assert all(os.path.exists(f"{tree}/src/{f}") for f in files if f != "Install.sh"
 subprocess.run(["sh", "Install.sh", "0"], cwd=pkg, check=True)
 assert not any(os.path.exists(f"{tree}/src/{f}") for f in files if f != "Install.sh")
 assert sorted(os.listdir(f"{tree}/src")) == ["PORE_SP", "lammps.cpp"]
+
+# an older PORE_SP installed for the make build: a changed file and one since dropped
+subprocess.run(["sh", "Install.sh", "1"], cwd=pkg, check=True)
+for d in (pkg, f"{tree}/src"):
+    open(f"{d}/sp_dropped.h", "w").write("// from an older PORE_SP\n")
+open(f"{tree}/src/sp_deck.h", "w").write("// older\n")
+subprocess.run(["sh", script, tree], check=True)
+assert not os.path.exists(f"{tree}/src/sp_dropped.h"), "a dropped file's copy stayed in src/"
+for f in files:
+    if f != "Install.sh":
+        assert open(f"{tree}/src/{f}").read() == open(f"{pkg}/{f}").read(), f"src/{f} not replaced"
+assert sorted(os.listdir(pkg)) == files
+print("re-install over the make build's copies: replaced, dropped file removed")
 print("OK")

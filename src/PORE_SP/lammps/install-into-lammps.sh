@@ -23,10 +23,22 @@ if [ ! -f "$lmp/src/lammps.cpp" ] || [ ! -f "$lmp/cmake/CMakeLists.txt" ]; then
   exit 1
 fi
 pkg="$lmp/src/PORE_SP"
+# Installed for the make build (make yes-pore_sp copied it into src/)? Then take the old
+# copies out of src/ first, with the old package's own list, and put the new ones in after:
+# make compiles src/*.cpp, so copies left from an older PORE_SP would be built silently.
+installed=0
+if [ -f "$pkg/Install.sh" ] && [ -f "$lmp/src/fix_sp_porepressure.cpp" ]; then
+  installed=1
+  (cd "$pkg" && sh Install.sh 0)
+fi
 rm -rf "$pkg"
 mkdir -p "$pkg"
 cp -p "$here"/*.h "$here"/*.cpp "$here/Install.sh" "$pkg/"
 cp -p "$core"/sp_*.h "$core"/sp_*.cpp "$pkg/"
+if [ "$installed" = 1 ]; then
+  (cd "$pkg" && sh Install.sh 1)
+  echo "PORE_SP was installed in $lmp/src for the make build: its copies there are replaced"
+fi
 cml="$lmp/cmake/CMakeLists.txt"
 if ! grep -q 'set(STANDARD_PACKAGES' "$cml"; then
   echo "WARNING: no set(STANDARD_PACKAGES ...) in $cml (a LAMMPS before 2020?): add PORE_SP to its" \
