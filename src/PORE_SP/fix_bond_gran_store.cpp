@@ -2,6 +2,7 @@
    lists of pair_style bond/gran). See fix_bond_gran_store.h. */
 
 #include "fix_bond_gran_store.h"
+#include "sp_ieee.h"
 #include "pair_bond_gran.h"
 
 #include <mpi.h>

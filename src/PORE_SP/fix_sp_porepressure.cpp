@@ -7,6 +7,7 @@
    through forward_comm_fix (PoreSPHostComm) and for reductions through MPI. */
 
 #include "fix_sp_porepressure.h"
+#include "sp_ieee.h"
 
 #include <cmath>
 #include <cstdio>

@@ -13,6 +13,7 @@
    broadcast), and it goes into restart files. */
 
 #include "fix_sp_wall_servo.h"
+#include "sp_ieee.h"
 #include "sp_args.h"
 
 #include <cmath>

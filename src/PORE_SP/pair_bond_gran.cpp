@@ -2,6 +2,7 @@
    See pair_bond_gran.h for where the state lives and doc/pair_bond_gran.md. */
 
 #include "pair_bond_gran.h"
+#include "sp_ieee.h"
 #include "sp_args.h"
 
 #include <mpi.h>

@@ -1,5 +1,6 @@
 // sp_deck.cpp - the keywords of fix sp/porepressure (see sp_deck.h).
 #include "sp_deck.h"
+#include "sp_ieee.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,5 +1,6 @@
 // sp_update.cpp - the pressure update of fix sp/porepressure (sp_update.h), host-independent.
 #include "sp_update.h"
+#include "sp_ieee.h"
 
 #include <algorithm>
 #include <chrono>

@@ -19,6 +19,7 @@
    - error messages go through the std::string overloads of Error (compat/fmt). */
 
 #include "fix_sp_porepressure.h"
+#include "sp_ieee.h"
 
 #include <algorithm>
 #include <climits>

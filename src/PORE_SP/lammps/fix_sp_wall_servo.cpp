@@ -18,6 +18,7 @@
    error messages go through the std::string overloads of Error (compat/fmt). */
 
 #include "fix_sp_wall_servo.h"
+#include "sp_ieee.h"
 #include "sp_args.h"
 
 #include <cmath>
