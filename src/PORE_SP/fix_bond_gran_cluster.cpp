@@ -2,6 +2,7 @@
    connected by intact bonds). See fix_bond_gran_cluster.h. */
 
 #include "fix_bond_gran_cluster.h"
+#include "sp_ieee.h"
 #include "fix_bond_gran_store.h"
 
 #include <mpi.h>

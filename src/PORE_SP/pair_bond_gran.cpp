@@ -3,6 +3,7 @@
 
 #include "pair_bond_gran.h"
 #include "bond_gran_deck.h"
+#include "sp_ieee.h"
 
 #include <mpi.h>
 #include <algorithm>

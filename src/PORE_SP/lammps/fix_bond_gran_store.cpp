@@ -3,6 +3,7 @@
    (../fix_bond_gran_store.cpp) method for method. */
 
 #include "fix_bond_gran_store.h"
+#include "sp_ieee.h"
 #include "pair_bond_gran.h"
 #include "bond_gran_rows.h"
 

@@ -15,6 +15,7 @@
    - error messages go through the std::string overloads of Error (compat/fmt). */
 
 #include "pair_bond_gran.h"
+#include "sp_ieee.h"
 #include "bond_gran_deck.h"
 
 #include <mpi.h>
