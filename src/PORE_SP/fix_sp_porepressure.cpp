@@ -28,22 +28,14 @@
 #include "update.h"
 #include "variable.h"
 
+#include "sp_adapter.h"
 #include "sp_deck.h"
-#include "sp_rows.h"
 #include "sp_poro.h"
 #include "sp_simd.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 using PoreSP::NCOL;
-
-namespace {
-const double NaN = std::numeric_limits<double>::quiet_NaN();
-enum {
-  V_PMEAN = 0, V_PMIN, V_PMAX, V_NCAV, V_NCLAMP, V_NMEAN, V_NSUB, V_DTLIM, V_FLUID, V_SCALE,
-  V_CAVVOL, V_EPSV, V_EPSB, V_VBODY, V_NSURF, NVEC
-};
-}  // namespace
 
 namespace LAMMPS_NS {
 // The core's ghost copies and reductions, through LIGGGHTS' forward communication and MPI.
@@ -67,17 +59,13 @@ class PoreSPHostComm : public PoreSP::Comm {
 /* ---------------------------------------------------------------------- */
 
 FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), h_abs_(0.0), h_over_d_(1.2), p_init_(),
-      nevery_(1), h_fixed_(false), store_(NULL), last_update_(-1), host_lastcall_(-1), dt_fluid_(0.0),
-      rho_min_(1e300),
-      comm_data_(NULL), comm_width_(1), ff_lastcall_(-1), ff_n_(-1), t_fix_(0.0), t_run0_(0.0), nupd_run_(0),
-      nrefresh0_(0), mixed_warned_(false)
+    : Fix(lmp, narg, arg), h_abs_(0.0), h_over_d_(1.2), p_init_(), nevery_(1), h_fixed_(false), store_(NULL),
+      last_update_(-1), host_lastcall_(-1), dt_fluid_(0.0), rho_min_(1e300), comm_data_(NULL), comm_width_(1),
+      ff_lastcall_(-1), ff_n_(-1), t_fix_(0.0), t_run0_(0.0), nupd_run_(0), nrefresh0_(0), mixed_warned_(false)
 {
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Fix sp/porepressure requires an atom style with per-particle "
                       "radius and mass (atom_style sphere or granular)");
-  P_.n0 = -1.0;
-  P_.k0 = -1.0;
   P_.simd = PoreSP::simd_available();
   P_.dim = domain->dimension;
   parse(narg, arg);
@@ -89,7 +77,7 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
   size_peratom_cols = NCOL;
   peratom_freq = 1;
   vector_flag = 1;
-  size_vector = NVEC;
+  size_vector = PoreSP::NTHERMO;
   global_freq = 1;
   extvector = 0;
   comm_forward = 3;
@@ -137,7 +125,8 @@ void FixSPPorePressure::parse(int narg, char **arg)
       error->all(FLERR, ("Fix sp/porepressure: keyword 'drained': group '" + g.group + "' does not exist").c_str());
     drained_.push_back(Drained{g.group, group->bitmask[ig], g.p});
   }
-  for (const PoreSP::WallSpec &w : d.walls) walls_.push_back(Wall{w.id, NULL, w.drained, w.p, NaN});
+  for (const PoreSP::WallSpec &w : d.walls)
+    walls_.push_back(Wall{w.id, NULL, w.drained, w.p, std::numeric_limits<double>::quiet_NaN()});
 }
 
 // At init: a variable given to kw must exist and be equal-style (one value for all), or
@@ -147,10 +136,8 @@ void FixSPPorePressure::check_pressure_var(const char *kw, const Pressure &p, bo
   if (p.var.empty()) return;
   const int iv = input->variable->find(const_cast<char *>(p.var.c_str()));
   if (iv >= 0 && (input->variable->equalstyle(iv) || (atom_ok && input->variable->atomstyle(iv)))) return;
-  char msg[256];
-  snprintf(msg, sizeof(msg), "Fix sp/porepressure: %s %sv_%s is not an %s variable", kw, atom_ok ? "" : "pressure ",
-           p.var.c_str(), atom_ok ? "atom- or equal-style" : "equal-style");
-  error->all(FLERR, msg);
+  error->all(FLERR, (std::string("Fix sp/porepressure: ") + kw + (atom_ok ? " v_" : " pressure v_") + p.var +
+                     " is not an " + (atom_ok ? "atom- or equal-style" : "equal-style") + " variable").c_str());
 }
 
 double FixSPPorePressure::pressure_value(const Pressure &p)
@@ -163,11 +150,8 @@ FixSPWallServo *FixSPPorePressure::find_wall(const char *kw, const std::string &
 {
   const int ifix = modify->find_fix(wid.c_str());
   FixSPWallServo *w = (ifix >= 0) ? dynamic_cast<FixSPWallServo *>(modify->fix[ifix]) : NULL;
-  if (!w) {
-    char msg[256];
-    snprintf(msg, sizeof(msg), "Fix sp/porepressure: %s '%s' is not a fix sp/wall/servo", kw, wid.c_str());
-    error->all(FLERR, msg);
-  }
+  if (!w)
+    error->all(FLERR, ("Fix sp/porepressure: " + std::string(kw) + " '" + wid + "' is not a fix sp/wall/servo").c_str());
   return w;
 }
 
@@ -199,11 +183,7 @@ void FixSPPorePressure::init()
   if (!gravity_fix_.empty()) {
     const int ig = modify->find_fix(gravity_fix_.c_str());
     FixGravity *g = (ig >= 0) ? dynamic_cast<FixGravity *>(modify->fix[ig]) : NULL;
-    if (!g) {
-      char msg[256];
-      snprintf(msg, sizeof(msg), "Fix sp/porepressure: gravity '%s' is not a fix gravity", gravity_fix_.c_str());
-      error->all(FLERR, msg);
-    }
+    if (!g) error->all(FLERR, ("Fix sp/porepressure: gravity '" + gravity_fix_ + "' is not a fix gravity").c_str());
     g->get_gravity(P_.g);
   }
   // h from the deck, or h_over_d x the mean diameter of the group at the first init
@@ -248,12 +228,7 @@ void FixSPPorePressure::warn_mixed_convention()
   for (int k = 0; k < modify->nfix; ++k) {
     FixSPWallServo *w = dynamic_cast<FixSPWallServo *>(modify->fix[k]);
     if (!w || !w->target_mentions(ref.c_str())) continue;
-    char msg[320];
-    snprintf(msg, sizeof(msg),
-             "Fix sp/porepressure: the target of fix %s reads %s, but sp/wall/servo targets are total stresses "
-             "(the fluid's push is %s): servo to sigma, not sigma - p",
-             w->id, ref.c_str(), carries(w) ? "added to the wall by this fix" : "applied to the boundary grains");
-    error->warning(FLERR, msg);
+    error->warning(FLERR, PoreSP::mixed_convention_warning(w->id, ref, carries(w)).c_str());
     mixed_warned_ = true;
   }
 }
@@ -262,15 +237,9 @@ void FixSPPorePressure::warn_mixed_convention()
 // every exceeds it. The lightest grain material sets it.
 void FixSPPorePressure::stability_report()
 {
-  double rhomin = 1e300;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    const double r = atom->radius[i];
-    const double V = (P_.dim == 3) ? 4.0 / 3.0 * M_PI * r * r * r : M_PI * r * r;
-    rhomin = std::min(rhomin, atom->rmass[i] / V);
-  }
-  double rho = 1e300;
-  MPI_Allreduce(&rhomin, &rho, 1, MPI_DOUBLE, MPI_MIN, world);
+  const int *act = PoreSP::group_flags(atom->nlocal, atom->mask, groupbit, active_);
+  double rho = PoreSP::min_grain_density(atom->nlocal, act, atom->radius, atom->rmass, P_.dim);
+  MPI_Allreduce(MPI_IN_PLACE, &rho, 1, MPI_DOUBLE, MPI_MIN, world);
   rho_min_ = rho;
   if (rho >= 1e300) return;
   const PoreSP::StepLimit lim = PoreSP::step_limit(P_, rho, update->dt, nevery_);
@@ -290,9 +259,7 @@ PoreSP::Frame FixSPPorePressure::frame()
   f.x = nall ? &atom->x[0][0] : NULL;
   f.radius = atom->radius;
   f.tag = atom->tag;
-  active_.resize(nall);
-  for (int i = 0; i < nall; ++i) active_[i] = (atom->mask[i] & groupbit) ? 1 : 0;
-  f.active = active_.data();
+  f.active = PoreSP::group_flags(nall, atom->mask, groupbit, active_);
   held_.assign(nlocal, -1);
   held_p_.resize(drained_.size());
   for (size_t k = 0; k < drained_.size(); ++k) {
@@ -329,8 +296,7 @@ PoreSP::Frame FixSPPorePressure::frame()
 void FixSPPorePressure::new_atom_pressures()
 {
   const int nlocal = atom->nlocal;
-  int any = 0;
-  for (int i = 0; i < nlocal && !any; ++i) any = (atom->mask[i] & groupbit) && store_[i][PoreSP::COL_S0] <= 0.0;
+  int any = PoreSP::any_new_particle(nlocal, PoreSP::group_flags(nlocal, atom->mask, groupbit, active_), store_);
   int anyall = 0;
   MPI_Allreduce(&any, &anyall, 1, MPI_INT, MPI_MAX, world);
   if (!anyall) return;
@@ -341,7 +307,7 @@ void FixSPPorePressure::new_atom_pressures()
     else p.assign(nlocal, input->variable->compute_equal(iv));
   }
   for (int i = 0; i < nlocal; ++i)
-    if ((atom->mask[i] & groupbit) && store_[i][PoreSP::COL_S0] <= 0.0) store_[i][PoreSP::COL_P] = p[i];
+    if (active_[i] && store_[i][PoreSP::COL_S0] <= 0.0) store_[i][PoreSP::COL_P] = p[i];
 }
 
 void FixSPPorePressure::check(const PoreSP::Status &s)
@@ -421,16 +387,12 @@ void FixSPPorePressure::post_run()
   if (glob[1] <= 0.0) return;
   log_line(PoreSP::run_time_lines(P_, *core_, nupd_run_, nrefresh0_, glob[0], glob[1], "LIGGGHTS").c_str());
   PoreSPHostComm c(this);
-  // the undrained limit with the porosity the run left: a WARNING once (sp_scene.h)
-  const std::string late = scene_.late_warning(P_, *core_, frame(), store_, c, rho_min_, update->dt * nevery_,
-                                               dt_fluid_, nevery_);
-  if (!late.empty() && comm->me == 0) error->warning(FLERR, late.c_str());
-  // the scene line (sp_scene.h): Pi, t_d and the run time in t_d, B; a WARNING where a
-  // cheaper mode models the scene as well, or the chosen limit mode does not fit it
-  std::string line, warn;
-  if (scene_.finish(P_, *core_, c, update->ntimestep, update->dt, wall_samples(), t_fix_, &line, &warn)) {
-    log_line(line.c_str());
-    if (!warn.empty() && comm->me == 0) error->warning(FLERR, warn.c_str());
+  // the late step-limit WARNING, the scene line (Pi, t_d, the run in t_d, B) and its
+  // WARNING where a cheaper mode would do or the chosen limit mode misfits (sp_scene.h)
+  for (const auto &m : scene_.after_run(P_, *core_, frame(), store_, c, rho_min_, update->dt, nevery_, dt_fluid_,
+                                        update->ntimestep, wall_samples(), t_fix_)) {
+    if (!m.first) log_line(m.second.c_str());
+    else if (comm->me == 0) error->warning(FLERR, m.second.c_str());
   }
 }
 
@@ -444,24 +406,15 @@ std::vector<PoreSP::WallSample> FixSPPorePressure::wall_samples()
 }
 
 /* ---------------------------------------------------------------------- */
-// Thermo: 1 mean p, 2 min p, 3 max p, 4 particles with a cavity, 5 at the porosity
-// clamp, 6 mean porosity, 7 sub-cycles of the last update, 8 explicit diffusion limit
-// [s], 9 stored fluid volume sum Omega (S_s (p - p_ref) - c), 10 traction scale, 11
-// cavity volume, 12 mean DEM volumetric strain, 13 mean bulk strain, 14 body volume,
-// 15 surface grains (sum of the surface indicator).
+// Thermo: PoreSP::thermo_value (sp_adapter.h). Collective (the stats are reduced).
 double FixSPPorePressure::compute_vector(int n)
 {
   PoreSPHostComm c(this);
   PoreSP::Frame f;
   f.nlocal = atom->nlocal;
-  active_.resize(f.nlocal);
-  for (int i = 0; i < f.nlocal; ++i) active_[i] = (atom->mask[i] & groupbit) ? 1 : 0;
-  f.active = active_.data();
+  f.active = PoreSP::group_flags(f.nlocal, atom->mask, groupbit, active_);
   const PoreSP::Stats s = core_ ? core_->stats(f, store_, c) : PoreSP::Stats();
-  const double v[NVEC] = {s.p_mean, s.p_min, s.p_max, s.n_cavitated, s.n_clamped, s.n_mean, s.substeps,
-                          s.dt_limit, s.fluid_volume, s.surface_scale, s.cavity_volume, s.epsv_mean, s.epsb_mean,
-                          core_ ? core_->body_volume() : 0.0, s.n_surface};
-  return v[n];
+  return PoreSP::thermo_value(s, core_ ? core_->body_volume() : 0.0, n);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -507,14 +460,10 @@ void FixSPPorePressure::unpack_comm(int n, int first, double *buf)
 // Global restart record: PoreSP::RestartRecord (sp_rows.h), the same on both hosts.
 void FixSPPorePressure::write_restart(FILE *fp)
 {
-  PoreSP::RestartRecord r;
-  r.h = P_.h;
-  r.last_update = static_cast<double>(last_update_);
-  r.n0 = P_.n0;
-  r.every = nevery_;
-  r.kernel = static_cast<int>(P_.kernel);
-  for (const Wall &w : walls_) r.wall_prev.push_back(w.prev);
-  const std::vector<double> list = r.pack();
+  std::vector<double> prev;
+  for (const Wall &w : walls_) prev.push_back(w.prev);
+  const std::vector<double> list =
+      PoreSP::restart_record(P_, static_cast<double>(last_update_), nevery_, prev).pack();
   if (comm->me == 0) {
     const int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
@@ -528,11 +477,10 @@ void FixSPPorePressure::restart(char *buf)
   P_.h = r.h;
   h_fixed_ = true;
   last_update_ = static_cast<bigint>(r.last_update);
-  if (r.n0 != P_.n0 && comm->me == 0)
-    error->warning(FLERR, "Fix sp/porepressure: n0 differs from the restart file; stored porosities keep their "
-                          "reference, new ones use the deck's n0");
-  if (r.kernel != static_cast<int>(P_.kernel))
-    error->all(FLERR, "Fix sp/porepressure: kernel differs from the one in the restart file");
+  std::string warn;
+  const std::string err = PoreSP::restart_mismatch(P_, r, &warn);
+  if (!err.empty()) error->all(FLERR, err.c_str());
+  if (!warn.empty() && comm->me == 0) error->warning(FLERR, warn.c_str());
   if (r.wall_prev.size() == walls_.size())
     for (size_t k = 0; k < walls_.size(); ++k) walls_[k].prev = r.wall_prev[k];
 }

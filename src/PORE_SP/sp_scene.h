@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sp_poro.h"
@@ -285,6 +286,24 @@ class SceneLog {
     const std::string w = late_step_warning(P, rho, core.min_storage(f, rows, c), dt_every, dt_init, every);
     late_warned_ = !w.empty();
     return w;
+  }
+
+  // after each run (collective), what the adapters give, in order: {false, a line to log}
+  // or {true, a WARNING}: the late step-limit warning, the scene line, its warning
+  std::vector<std::pair<bool, std::string>> after_run(const Params &P, const Update &core, const Frame &f,
+                                                      double *const *rows, Comm &c, double rho, double dt, int every,
+                                                      double dt_init, long step, const std::vector<WallSample> &w,
+                                                      double tfix_run)
+  {
+    std::vector<std::pair<bool, std::string>> out;
+    const std::string late = late_warning(P, core, f, rows, c, rho, dt * every, dt_init, every);
+    if (!late.empty()) out.push_back({true, late});
+    std::string line, warn;
+    if (finish(P, core, c, step, dt, w, tfix_run, &line, &warn)) {
+      out.push_back({false, line});
+      if (!warn.empty()) out.push_back({true, warn});
+    }
+    return out;
   }
 
  private:

@@ -7,22 +7,13 @@
    through forward_comm_fix (PoreSPLammpsComm) and for reductions through MPI.
 
    Same keywords, state columns, restart record and output as the LIGGGHTS adapter
-   (../fix_sp_porepressure.cpp). What differs on LAMMPS (29 Sep 2021, the headers of
-   Debian's liblammps-dev):
-   - ghost copies: pack_forward_comm returns the number of values packed (LIGGGHTS:
-     per atom); the width of each call is passed to forward_comm_fix;
-   - ghost cutoff: LAMMPS sends every atom within the cutoff of a sub-domain face (no
-     granular half cutoff), so 2h + skin suffices (LIGGGHTS needs twice that);
-   - gravity: fix gravity's acceleration through Fix::extract("gvec") (no
-     fix_gravity.h in the installed headers); a constant gravity is read at init;
-   - tags are tagint (int in the Debian build, LAMMPS_SMALLBIG; copied otherwise);
-   - error messages go through the std::string overloads of Error (compat/fmt). */
+   (../fix_sp_porepressure.cpp), method for method; what differs on LAMMPS (ghost
+   copies and cutoff, gravity, tags, error calls) is said where it happens and on
+   doc/fix_sp_porepressure.md (section LAMMPS). */
 
 #include "fix_sp_porepressure.h"
 #include "sp_ieee.h"
 
-#include <algorithm>
-#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -41,33 +32,14 @@
 #include "update.h"
 #include "variable.h"
 
+#include "sp_adapter.h"
 #include "sp_deck.h"
-#include "sp_rows.h"
 #include "sp_poro.h"
 #include "sp_simd.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 using PoreSP::NCOL;
-
-namespace {
-const double NaN = std::numeric_limits<double>::quiet_NaN();
-enum {
-  V_PMEAN = 0, V_PMIN, V_PMAX, V_NCAV, V_NCLAMP, V_NMEAN, V_NSUB, V_DTLIM, V_FLUID, V_SCALE,
-  V_CAVVOL, V_EPSV, V_EPSB, V_VBODY, V_NSURF, NVEC
-};
-
-// The core compares tags for equality (has an atom changed slot?). With 32-bit tagint
-// (LAMMPS_SMALLBIG, Debian's build) the host's array is used as is; a 64-bit build
-// copies them, and a tag beyond int is an error rather than an alias.
-const int *tags_as_int(const int *tag, int, std::vector<int> &) { return tag; }
-template <typename T> const int *tags_as_int(const T *tag, int n, std::vector<int> &buf)
-{
-  buf.resize(n);
-  for (int i = 0; i < n; ++i) buf[i] = (tag[i] > INT_MAX) ? -1 : static_cast<int>(tag[i]);
-  return buf.data();
-}
-}  // namespace
 
 namespace LAMMPS_NS {
 // The core's ghost copies and reductions, through LAMMPS' forward communication and MPI.
@@ -91,16 +63,12 @@ class PoreSPLammpsComm : public PoreSP::Comm {
 /* ---------------------------------------------------------------------- */
 
 FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), h_abs_(0.0), h_over_d_(1.2), p_init_(),
-      nevery_(1), h_fixed_(false), store_(nullptr), last_update_(-1), host_lastcall_(-1), dt_fluid_(0.0),
-      rho_min_(1e300),
-      comm_data_(nullptr), comm_width_(1), ff_lastcall_(-1), ff_n_(-1), t_fix_(0.0), t_run0_(0.0), nupd_run_(0),
-      nrefresh0_(0), mixed_warned_(false)
+    : Fix(lmp, narg, arg), h_abs_(0.0), h_over_d_(1.2), p_init_(), nevery_(1), h_fixed_(false), store_(nullptr),
+      last_update_(-1), host_lastcall_(-1), dt_fluid_(0.0), rho_min_(1e300), comm_data_(nullptr), comm_width_(1),
+      ff_lastcall_(-1), ff_n_(-1), t_fix_(0.0), t_run0_(0.0), nupd_run_(0), nrefresh0_(0), mixed_warned_(false)
 {
   if (!atom->radius_flag || !atom->rmass_flag)
     fail("Fix sp/porepressure requires an atom style with per-particle radius and mass (atom_style sphere)");
-  P_.n0 = -1.0;
-  P_.k0 = -1.0;
   P_.simd = PoreSP::simd_available();
   P_.dim = domain->dimension;
   parse(narg, arg);
@@ -112,7 +80,7 @@ FixSPPorePressure::FixSPPorePressure(LAMMPS *lmp, int narg, char **arg)
   size_peratom_cols = NCOL;
   peratom_freq = 1;
   vector_flag = 1;
-  size_vector = NVEC;
+  size_vector = PoreSP::NTHERMO;
   global_freq = 1;
   extvector = 0;
   comm_forward = 3;  // the widest forward call of the core (displacements)
@@ -133,12 +101,7 @@ FixSPPorePressure::~FixSPPorePressure()
 int FixSPPorePressure::setmask() { return POST_FORCE; }
 
 // Error::all with the message as std::string (the char-array overload is fmt's template)
-void FixSPPorePressure::fail(const char *fmt, const char *a, const char *b)
-{
-  char msg[512];
-  snprintf(msg, sizeof(msg), fmt, a, b);
-  error->all(FLERR, std::string(msg));
-}
+void FixSPPorePressure::fail(const std::string &msg) { error->all(FLERR, msg); }
 
 void FixSPPorePressure::log_line(const std::string &msg)
 {
@@ -153,7 +116,7 @@ void FixSPPorePressure::parse(int narg, char **arg)
   PoreSP::Deck d;
   d.P = P_;
   const std::string err = PoreSP::parse_keywords(narg - 3, arg + 3, d);
-  if (!err.empty()) fail("Fix sp/porepressure: %s", err.c_str());
+  if (!err.empty()) fail("Fix sp/porepressure: " + err);
   P_ = d.P;
   h_abs_ = d.h_abs;
   h_over_d_ = d.h_over_d;
@@ -163,10 +126,11 @@ void FixSPPorePressure::parse(int narg, char **arg)
   for (const PoreSP::DrainedSpec &g : d.drained) {
     const int ig = group->find(g.group.c_str());
     if (ig < 0)
-      fail("Fix sp/porepressure: keyword 'drained': group '%s' does not exist", g.group.c_str());
+      fail("Fix sp/porepressure: keyword 'drained': group '" + g.group + "' does not exist");
     drained_.push_back(Drained{g.group, group->bitmask[ig], g.p});
   }
-  for (const PoreSP::WallSpec &w : d.walls) walls_.push_back(Wall{w.id, nullptr, w.drained, w.p, NaN});
+  for (const PoreSP::WallSpec &w : d.walls)
+    walls_.push_back(Wall{w.id, nullptr, w.drained, w.p, std::numeric_limits<double>::quiet_NaN()});
 }
 
 // At init: a variable given to kw must exist and be equal-style (one value for all), or
@@ -176,9 +140,8 @@ void FixSPPorePressure::check_pressure_var(const char *kw, const Pressure &p, bo
   if (p.var.empty()) return;
   const int iv = input->variable->find(p.var.c_str());
   if (iv >= 0 && (input->variable->equalstyle(iv) || (atom_ok && input->variable->atomstyle(iv)))) return;
-  const std::string what = std::string(atom_ok ? "" : "pressure ") + "v_" + p.var + " is not an " +
-                           (atom_ok ? "atom- or equal-style" : "equal-style");
-  fail("Fix sp/porepressure: %s %s variable", kw, what.c_str());
+  fail(std::string("Fix sp/porepressure: ") + kw + (atom_ok ? " v_" : " pressure v_") + p.var + " is not an " +
+       (atom_ok ? "atom- or equal-style" : "equal-style") + " variable");
 }
 
 double FixSPPorePressure::pressure_value(const Pressure &p)
@@ -191,7 +154,7 @@ FixSPWallServo *FixSPPorePressure::find_wall(const char *kw, const std::string &
 {
   const int ifix = modify->find_fix(wid);
   FixSPWallServo *w = (ifix >= 0) ? dynamic_cast<FixSPWallServo *>(modify->fix[ifix]) : nullptr;
-  if (!w) fail("Fix sp/porepressure: %s '%s' is not a fix sp/wall/servo", kw, wid.c_str());
+  if (!w) fail("Fix sp/porepressure: " + std::string(kw) + " '" + wid + "' is not a fix sp/wall/servo");
   return w;
 }
 
@@ -213,7 +176,7 @@ void FixSPPorePressure::read_gravity()
   const double *g = nullptr;
   if (ig >= 0 && strncmp(modify->fix[ig]->style, "gravity", 7) == 0)
     g = static_cast<const double *>(modify->fix[ig]->extract("gvec", dim));
-  if (!g || dim != 1) fail("Fix sp/porepressure: gravity '%s' is not a fix gravity", gravity_fix_.c_str());
+  if (!g || dim != 1) fail("Fix sp/porepressure: gravity '" + gravity_fix_ + "' is not a fix gravity");
   for (int d = 0; d < 3; ++d) P_.g[d] = g[d];
 }
 
@@ -243,17 +206,15 @@ void FixSPPorePressure::init()
       if (atom->mask[i] & groupbit) { loc[0] += 2.0 * atom->radius[i]; loc[1] += 1.0; }
     MPI_Allreduce(loc, glob, 2, MPI_DOUBLE, MPI_SUM, world);
     const PoreSP::KernelLength k = PoreSP::kernel_length(h_over_d_, h_abs_, glob[0], glob[1]);
-    if (!k.error.empty()) fail(k.error.c_str());
+    if (!k.error.empty()) fail(k.error);
     P_.h = k.h;
     h_fixed_ = true;
     if (!k.warning.empty() && comm->me == 0) error->warning(FLERR, k.warning);
   }
   core_.reset(new PoreSP::Update(P_));
-  // Ghosts must reach 2h + skin: the core's candidate pairs are cut at the kernel
-  // support 2h plus the skin, and a candidate of an owned atom lies at most that far
-  // beyond its sub-domain. LAMMPS sends, at each rebuild, every atom within the ghost
-  // cutoff of a sub-domain face (Comm::setup; the cutoff is the larger of the pair
-  // cutoff and cutghostuser), so the cutoff is that reach itself.
+  // Ghosts must reach 2h + skin (the core's candidate cut). LAMMPS sends at each rebuild
+  // every atom within the ghost cutoff of a sub-domain face (Comm::setup; the larger of
+  // the pair cutoff and cutghostuser), so the cutoff is that reach itself.
   const double need = core_->kernel().support() + neighbor->skin;
   if (comm->cutghostuser < need) {
     comm->cutghostuser = need;
@@ -277,10 +238,7 @@ void FixSPPorePressure::warn_mixed_convention()
   for (int k = 0; k < modify->nfix; ++k) {
     FixSPWallServo *w = dynamic_cast<FixSPWallServo *>(modify->fix[k]);
     if (!w || !w->target_mentions(ref.c_str())) continue;
-    error->warning(FLERR, std::string("Fix sp/porepressure: the target of fix ") + w->id + " reads " + ref +
-                              ", but sp/wall/servo targets are total stresses (the fluid's push is " +
-                              (carries(w) ? "added to the wall by this fix" : "applied to the boundary grains") +
-                              "): servo to sigma, not sigma - p");
+    error->warning(FLERR, PoreSP::mixed_convention_warning(w->id, ref, carries(w)));
     mixed_warned_ = true;
   }
 }
@@ -289,15 +247,9 @@ void FixSPPorePressure::warn_mixed_convention()
 // every exceeds it. The lightest grain material sets it.
 void FixSPPorePressure::stability_report()
 {
-  double rhomin = 1e300;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    const double r = atom->radius[i];
-    const double V = (P_.dim == 3) ? 4.0 / 3.0 * M_PI * r * r * r : M_PI * r * r;
-    rhomin = std::min(rhomin, atom->rmass[i] / V);
-  }
-  double rho = 1e300;
-  MPI_Allreduce(&rhomin, &rho, 1, MPI_DOUBLE, MPI_MIN, world);
+  const int *act = PoreSP::group_flags(atom->nlocal, atom->mask, groupbit, active_);
+  double rho = PoreSP::min_grain_density(atom->nlocal, act, atom->radius, atom->rmass, P_.dim);
+  MPI_Allreduce(MPI_IN_PLACE, &rho, 1, MPI_DOUBLE, MPI_MIN, world);
   rho_min_ = rho;
   if (rho >= 1e300) return;
   const PoreSP::StepLimit lim = PoreSP::step_limit(P_, rho, update->dt, nevery_);
@@ -316,10 +268,8 @@ PoreSP::Frame FixSPPorePressure::frame()
   f.nall = nall;
   f.x = nall ? &atom->x[0][0] : nullptr;
   f.radius = atom->radius;
-  f.tag = tags_as_int(atom->tag, nall, tag_);
-  active_.resize(nall);
-  for (int i = 0; i < nall; ++i) active_[i] = (atom->mask[i] & groupbit) ? 1 : 0;
-  f.active = active_.data();
+  f.tag = PoreSP::tags_as_int(atom->tag, nall, tag_);
+  f.active = PoreSP::group_flags(nall, atom->mask, groupbit, active_);
   held_.assign(nlocal, -1);
   held_p_.resize(drained_.size());
   for (size_t k = 0; k < drained_.size(); ++k) {
@@ -356,8 +306,7 @@ PoreSP::Frame FixSPPorePressure::frame()
 void FixSPPorePressure::new_atom_pressures()
 {
   const int nlocal = atom->nlocal;
-  int any = 0;
-  for (int i = 0; i < nlocal && !any; ++i) any = (atom->mask[i] & groupbit) && store_[i][PoreSP::COL_S0] <= 0.0;
+  int any = PoreSP::any_new_particle(nlocal, PoreSP::group_flags(nlocal, atom->mask, groupbit, active_), store_);
   int anyall = 0;
   MPI_Allreduce(&any, &anyall, 1, MPI_INT, MPI_MAX, world);
   if (!anyall) return;
@@ -368,7 +317,7 @@ void FixSPPorePressure::new_atom_pressures()
     else p.assign(nlocal, input->variable->compute_equal(iv));
   }
   for (int i = 0; i < nlocal; ++i)
-    if ((atom->mask[i] & groupbit) && store_[i][PoreSP::COL_S0] <= 0.0) store_[i][PoreSP::COL_P] = p[i];
+    if (active_[i] && store_[i][PoreSP::COL_S0] <= 0.0) store_[i][PoreSP::COL_P] = p[i];
 }
 
 void FixSPPorePressure::check(const PoreSP::Status &s)
@@ -448,16 +397,12 @@ void FixSPPorePressure::post_run()
   if (glob[1] <= 0.0) return;
   log_line(PoreSP::run_time_lines(P_, *core_, nupd_run_, nrefresh0_, glob[0], glob[1], "LAMMPS").c_str());
   PoreSPLammpsComm c(this);
-  // the undrained limit with the porosity the run left: a WARNING once (sp_scene.h)
-  const std::string late = scene_.late_warning(P_, *core_, frame(), store_, c, rho_min_, update->dt * nevery_,
-                                               dt_fluid_, nevery_);
-  if (!late.empty() && comm->me == 0) error->warning(FLERR, late);
-  // the scene line (sp_scene.h): Pi, t_d and the run time in t_d, B; a WARNING where a
-  // cheaper mode models the scene as well, or the chosen limit mode does not fit it
-  std::string line, warn;
-  if (scene_.finish(P_, *core_, c, update->ntimestep, update->dt, wall_samples(), t_fix_, &line, &warn)) {
-    log_line(line.c_str());
-    if (!warn.empty() && comm->me == 0) error->warning(FLERR, warn);
+  // the late step-limit WARNING, the scene line (Pi, t_d, the run in t_d, B) and its
+  // WARNING where a cheaper mode would do or the chosen limit mode misfits (sp_scene.h)
+  for (const auto &m : scene_.after_run(P_, *core_, frame(), store_, c, rho_min_, update->dt, nevery_, dt_fluid_,
+                                        update->ntimestep, wall_samples(), t_fix_)) {
+    if (!m.first) log_line(m.second);
+    else if (comm->me == 0) error->warning(FLERR, m.second);
   }
 }
 
@@ -471,25 +416,15 @@ std::vector<PoreSP::WallSample> FixSPPorePressure::wall_samples()
 }
 
 /* ---------------------------------------------------------------------- */
-// Thermo: 1 mean p, 2 min p, 3 max p, 4 particles with a cavity, 5 at the porosity
-// clamp, 6 mean porosity, 7 sub-cycles of the last update, 8 explicit diffusion limit
-// [s], 9 stored fluid volume sum Omega (S_s (p - p_ref) - c), 10 traction scale, 11
-// cavity volume, 12 mean DEM volumetric strain, 13 mean bulk strain, 14 body volume,
-// 15 surface grains (sum of the surface indicator). Collective: LAMMPS' thermo and
-// equal-style variables call it on every rank.
+// Thermo: PoreSP::thermo_value (sp_adapter.h). Collective (the stats are reduced).
 double FixSPPorePressure::compute_vector(int n)
 {
   PoreSPLammpsComm c(this);
   PoreSP::Frame f;
   f.nlocal = atom->nlocal;
-  active_.resize(f.nlocal);
-  for (int i = 0; i < f.nlocal; ++i) active_[i] = (atom->mask[i] & groupbit) ? 1 : 0;
-  f.active = active_.data();
+  f.active = PoreSP::group_flags(f.nlocal, atom->mask, groupbit, active_);
   const PoreSP::Stats s = core_ ? core_->stats(f, store_, c) : PoreSP::Stats();
-  const double v[NVEC] = {s.p_mean, s.p_min, s.p_max, s.n_cavitated, s.n_clamped, s.n_mean, s.substeps,
-                          s.dt_limit, s.fluid_volume, s.surface_scale, s.cavity_volume, s.epsv_mean, s.epsb_mean,
-                          core_ ? core_->body_volume() : 0.0, s.n_surface};
-  return v[n];
+  return PoreSP::thermo_value(s, core_ ? core_->body_volume() : 0.0, n);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -534,14 +469,10 @@ void FixSPPorePressure::unpack_forward_comm(int n, int first, double *buf)
 // Global restart record: PoreSP::RestartRecord (sp_rows.h), the same on both hosts.
 void FixSPPorePressure::write_restart(FILE *fp)
 {
-  PoreSP::RestartRecord r;
-  r.h = P_.h;
-  r.last_update = static_cast<double>(last_update_);
-  r.n0 = P_.n0;
-  r.every = nevery_;
-  r.kernel = static_cast<int>(P_.kernel);
-  for (const Wall &w : walls_) r.wall_prev.push_back(w.prev);
-  const std::vector<double> list = r.pack();
+  std::vector<double> prev;
+  for (const Wall &w : walls_) prev.push_back(w.prev);
+  const std::vector<double> list =
+      PoreSP::restart_record(P_, static_cast<double>(last_update_), nevery_, prev).pack();
   if (comm->me == 0) {
     const int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
@@ -555,11 +486,10 @@ void FixSPPorePressure::restart(char *buf)
   P_.h = r.h;
   h_fixed_ = true;
   last_update_ = static_cast<bigint>(r.last_update);
-  if (r.n0 != P_.n0 && comm->me == 0)
-    error->warning(FLERR, std::string("Fix sp/porepressure: n0 differs from the restart file; stored porosities "
-                                      "keep their reference, new ones use the deck's n0"));
-  if (r.kernel != static_cast<int>(P_.kernel))
-    fail("Fix sp/porepressure: kernel differs from the one in the restart file");
+  std::string warn;
+  const std::string err = PoreSP::restart_mismatch(P_, r, &warn);
+  if (!err.empty()) fail(err);
+  if (!warn.empty() && comm->me == 0) error->warning(FLERR, warn);
   if (r.wall_prev.size() == walls_.size())
     for (size_t k = 0; k < walls_.size(); ++k) walls_[k].prev = r.wall_prev[k];
 }

@@ -105,7 +105,7 @@ class FixSPPorePressure : public Fix {
   bool mixed_warned_;
   PoreSP::SceneLog scene_;  // the scene line after runs (sp_scene.h)
 
-  [[noreturn]] void fail(const char *fmt, const char *a = "", const char *b = "");
+  [[noreturn]] void fail(const std::string &msg);
   void parse(int narg, char **arg);
   PoreSP::Frame frame();
   void new_atom_pressures();
