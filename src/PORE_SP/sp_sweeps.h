@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "sp_kernel.h"
@@ -27,7 +28,11 @@ namespace PoreSP {
 // missing: the free-surface test of Marrone et al. (2010, J. Comput. Phys. 229:3652),
 // who use the smallest eigenvalue of the same renormalisation matrix. Closed form for
 // a symmetric 3 x 3 (trigonometric solution of the characteristic cubic).
-inline double min_eigenvalue(const double M[3][3], int dim)
+// With above: where the cheap lower bound q - sqrt(2 p2 / 3) (the eigenvalues' deviations
+// from their mean q sum to zero) exceeds it, that bound, without the trigonometry: the
+// sweeps' callers only ask whether lambda_min passes their thresholds there.
+inline double min_eigenvalue(const double M[3][3], int dim,
+                             double above = std::numeric_limits<double>::infinity())
 {
   if (dim == 2) {
     const double m = 0.5 * (M[0][0] + M[1][1]), d = 0.5 * (M[0][0] - M[1][1]);
@@ -38,6 +43,8 @@ inline double min_eigenvalue(const double M[3][3], int dim)
   const double a = M[0][0] - q, b = M[1][1] - q, c = M[2][2] - q;
   const double p2 = a * a + b * b + c * c + 2.0 * p1;
   if (p2 <= 1e-30 * q * q) return q;  // a multiple of the identity
+  const double bound = q - std::sqrt(2.0 * p2 / 3.0);
+  if (bound > above) return bound;
   const double p = std::sqrt(p2 / 6.0);
   // det((M - q I) / p) / 2, clamped into [-1, 1] against round-off
   const double detB = (a * (b * c - M[1][2] * M[1][2]) - M[0][1] * (M[0][1] * c - M[1][2] * M[0][2]) +
@@ -428,7 +435,8 @@ struct DivOut {
 //    surfaces are detected as such.
 inline void half_divergence_diag(HalfPairList &L, const double *xs, const double *om, const double *u,
                                  int dim, const Plane *planes, int nplanes, const Kernel &kern,
-                                 const double *kappa, const double *Ss, double *acc, const DivOut &out)
+                                 const double *kappa, const double *Ss, double *acc, const DivOut &out,
+                                 double lam_exact = std::numeric_limits<double>::infinity())
 {
   const int nl = L.nlocal;
   if (dim == 3) {
@@ -444,7 +452,7 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
     // a[0..5]: upper triangle of M = -sum Omega g r (x) r (T held the negated terms)
     const double M[3][3] = {{a[0], a[1], a[2]}, {a[1], a[3], a[4]}, {a[2], a[4], a[5]}};
     double Lc[3][3];
-    const double lm = min_eigenvalue(M, dim);
+    const double lm = min_eigenvalue(M, dim, lam_exact);
     invert_moment(M, dim, lm, Lc);
     if (nplanes == 0) out.lam[i] = lm;  // the same M in the second pass
     store_sym(Lc, out.Lf + 6 * static_cast<size_t>(i));
@@ -467,7 +475,7 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
     const double B[3][3] = {{a[6], a[7], a[8]}, {a[9], a[10], a[11]}, {a[12], a[13], a[14]}};
     double Lc[3][3];
     if (nplanes > 0) {
-      out.lam[i] = min_eigenvalue(M, dim);
+      out.lam[i] = min_eigenvalue(M, dim, lam_exact);
       invert_moment(M, dim, out.lam[i], Lc);
     } else {
       load_sym(out.Lf + 6 * static_cast<size_t>(i), Lc);

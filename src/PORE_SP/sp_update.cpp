@@ -173,9 +173,12 @@ void FullGeometry::strain(Update &u, const Frame &f, Comm &c)
   DivOut out{u.div.data(),  u.diag.data(), u.Lf.data(), u.lam.data(), u.shep.data(), u.mtr.data(),
              keep ? u.frozen_.Ls_.data() : (P.adjoint ? u.lsx.data() : nullptr),
              keep ? u.frozen_.diagsum_.data() : nullptr};
+  // lam decides the correction floor, the surface weight and the stability count only:
+  // above their thresholds a lower bound will do (min_eigenvalue)
+  const double lam_exact = std::max(CORRECTION_FLOOR, std::max(P.surf_hi, WELL_CONDITIONED));
   SP_SWEEP(P.simd, half_divergence_diag, u.pairs, u.xs.data(), u.om.data(), u.disp.data(), P.dim,
            u.planes_.data(), static_cast<int>(u.planes_.size()), u.kern_,
-           P.kozeny ? u.kap.data() : nullptr, u.ss.data(), u.acc.data(), out);
+           P.kozeny ? u.kap.data() : nullptr, u.ss.data(), u.acc.data(), out, lam_exact);
   u.omh.resize(nl);
   u.psi.resize(nl);
   for (int i = 0; i < nl; ++i) {
