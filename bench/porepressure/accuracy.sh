@@ -39,10 +39,9 @@ for ev in $EVERYS; do
     d=$OUT/h${hod}_e${ev}_g${gt}
     rm -rf "$d" && mkdir -p "$d"
     cp "$EX"/{load.in,materials.inc} "$OUT/prep/oedo.restart" "$d/"
-    sed -i "s/ every 5 wall/ every $ev wall/" "$d/load.in"
     echo "h/d = $hod, every $ev, geometry_tol $gt"
     (cd "$d" && "$BIN" -in load.in -var coupled 1 -var nrun 32000 -var perm "$perm" -var hod "$hod" \
-        -var gtol "$gt" -log log.lammps -screen screen.txt) || echo "  run failed (see $d/screen.txt)"
+        -var every "$ev" -var gtol "$gt" -log log.lammps -screen screen.txt) || echo "  run failed (see $d/screen.txt)"
     runs+=("$d")
   done
 done
