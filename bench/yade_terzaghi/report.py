@@ -4,7 +4,8 @@ its own analytic solution (the series and Duhamel ramp of examples/terzaghi/terz
 the project's checker, with each code's measured M, H, porosity/storage and permeability).
 usage: report.py OUT_DIR RESULTS.md PNG
 OUT_DIR holds poresp_<name>/{drained,coupled} (with time.txt of each process and
-args.txt: dt nramp Kf of the run), yade.json and yade_time.txt (written by run.sh)."""
+args.txt: dt nramp Kf of the run), yade.json / yade.time (the same fluid) and optionally
+yade_water.json / yade_water.time (incompressible), written by run.sh."""
 import datetime
 import glob
 import json
@@ -64,7 +65,7 @@ def poresp(run_dir):
          if os.path.exists(f"{run_dir}/{k}/time.txt")}
     return dict(case=c, rows=rows, prof=prof, fix_s=fix_s, loop_s=loop_s, nsteps=nsteps,
                 natoms=natoms, times=t, args=args, n=c.n, M=c.M, H=c.H, k=c.K, cv=c.cv, p0=c.p0,
-                Ss=c.n / tc.KF)
+                Ss=c.n / tc.KF, Kf=tc.KF)
 
 
 def yade_case(r):
@@ -111,7 +112,8 @@ def version(cmd):
 
 def main():
     out, md, png = sys.argv[1:4]
-    Y = yade(f"{out}/yade.json", f"{out}/yade_time.txt")
+    Y = yade(f"{out}/yade.json", f"{out}/yade.time")
+    W = yade(f"{out}/yade_water.json", f"{out}/yade_water.time") if os.path.exists(f"{out}/yade_water.json") else None
     P = {os.path.basename(d)[len("poresp_"):]: poresp(d) for d in sorted(glob.glob(f"{out}/poresp_*"))}
     r = Y["r"]
     yc = r["engine_times"]
@@ -150,7 +152,7 @@ def main():
     A(f"| permeability k [m²], μ [Pa s] | {p0['k']:.3g} prescribed, 1e-3 | "
       f"{r['k']:.4g} measured (steady flow, `permeabilityFactor` {r['permeabilityFactor']:.4g}; "
       f"Poiseuille default gives {r['k_factor1']:.3g}), 1e-3 |")
-    A(f"| fluid storage S_s [1/Pa] | n0/K_f = 0.1/2e5 = {p0['Ss']:.3g} | "
+    A(f"| fluid storage S_s [1/Pa] | n0/K_f = {p0['n']:.3g}/{p0['Kf']:.3g} = {p0['Ss']:.3g} | "
       f"n/`fluidBulkModulus` = {r['porosity_flow']:.4f}/{r['Kf_yade']:.4g} = {r['Ss']:.3g} |")
     A(f"| DEM step [s] | {float(p0['args']['dt']):.3g} (deck) | {r['dt']:.3g} "
       "(GlobalStiffnessTimeStepper × 0.8, then fixed) |")
@@ -212,6 +214,37 @@ def main():
       f"permeability {r['t_perm']:.1f} s, consolidation {y_cons:.1f} s; engines in the consolidation: " +
       ", ".join(f"{k} {v:.1f} s" for k, v in yc.items() if v >= 0.05) + f"; {r['ncells']} pore cells.")
     A("")
+    if W is not None:
+        w = W["r"]
+        we = [row[1] * 100 for row in W["rows"]]
+        ws = [row[2] * 100 for row in W["rows"]]
+        A("## Water")
+        A("")
+        A("YADE with an incompressible fluid (`fluidBulkModulus` 0, its default: the water limit; p0 = q, "
+          f"c_v = k M/μ = {w['cv']:.4g} m²/s, same pack and k, M {w['M']/1e6:.3f} MPa at this step), "
+          f"at PORE_SP's DEM step {w['dt']:.3g} s; PORE_SP with water (K_f 2.2e9, S_s 4.5e-11 against "
+          "1/M 3e-7: the same limit) timed over its first 1000 steps after the load step and scaled to "
+          "YADE's run length (the same physical time):")
+        A("")
+        A("| water | profile error [% p0] | settlement error [% final] | consolidation CPU [s] | DEM steps |")
+        A("|---|---|---|---|---|")
+        A("| YADE DEM-PFV | " + " / ".join(f"{x:.2f}" for x in we) + " | " + " / ".join(f"{x:.2f}" for x in ws) +
+          f" | {w['cpu_consolidation']:.1f} | {w['steps_consolidation']} |")
+        pr = f"{out}/probe_water"
+        if os.path.exists(f"{pr}/coupled/time.txt"):
+            t = io.thermo(f"{pr}/coupled/log.lammps")
+            sub = t[[k for k in t if k.endswith("pp[7]")][0]]
+            wall, cpu = read_time(f"{pr}/coupled/time.txt")
+            nst = int(t["Step"][-1] - t["Step"][0])
+            est = cpu / nst * w["steps_consolidation"]
+            A(f"| PORE_SP, explicit diffusion (`every 5`; {int(np.nanmax(sub))} diffusion sub-cycles per update) | – | – | "
+              f"{est:.0f} (estimated: {cpu:.1f} s for {nst} steps) | {w['steps_consolidation']} |")
+            A("")
+            A(f"With water YADE is about {est / w['cpu_consolidation']:.0f}× faster than PORE_SP's explicit "
+              "diffusion; the implicit diffusion (branch `implicit`) is the PORE_SP row to add here "
+              "(`PORESP_CONFIGS= PORESP_KF=2.2e9 PORESP_STEPS=10500 PORESP_EXTRA='diffusion implicit' "
+              "bench/yade_terzaghi/run.sh`).")
+        A("")
     A("![profiles](yade_terzaghi.png)")
     A("")
     A("<!-- notes below this line are kept by report.py -->")

@@ -28,7 +28,8 @@ YOUNG = float(args.get("young", 1.5e7))  # linear contact stiffness kn = E r (He
 S0, Q = 1e5, float(args.get("q", 2e4))   # preload stress, load step [Pa]
 K_TARGET = float(args.get("perm", 3e-12))  # bulk permeability to calibrate to [m^2]
 MU = 1e-3                                # viscosity [Pa s]
-SS = float(args.get("Ss", 5e-7))         # storage coefficient n0/Kf of the PORE_SP column [1/Pa]
+SS = float(args.get("Ss", 5e-7))         # storage coefficient n0/Kf of the PORE_SP column [1/Pa];
+                                         # 0: incompressible (YADE's default, the water limit)
 T_RAMP = float(args.get("tramp", 1e-3))  # load ramp [s] (PORE_SP: 500 steps of 2e-6 s)
 TARGETS = [float(x) for x in args.get("targets", "0.05,0.2,0.5").split(",")]
 T_END = float(args.get("tend", 0.55))    # run to this time factor
@@ -89,7 +90,9 @@ res["preloaded"] = settle(S0 + 3e4)
 res["unloaded"] = settle(S0)
 res["t_prep"] = time.time() - tic
 O.dynDt = False
-O.dt = O.dt  # freeze the step GlobalStiffnessTimeStepper chose
+res["dt_gst"] = O.dt  # the step GlobalStiffnessTimeStepper chose
+if "dt" in args:  # a smaller fixed step (the incompressible fluid's coupling needs one)
+    O.dt = float(args["dt"])
 res["dt"] = O.dt
 res["H0"] = height()
 res["n_pack"] = 1.0 - v_solid / (LX * LX * height())
@@ -172,7 +175,7 @@ print("permeability: factor 1 -> k = %.4e; factor %.4g -> k = %.4e m^2 (flux bal
 # (0.40 here, below the box's 0.43: the mesh's volumes near the walls): K_f = porosity / S_s.
 # The undrained plateau checks it (p at the base before drainage reaches it, within 1% of p0).
 n = 1.0 - v_solid / (A * height())
-Kf = flow.porosity / SS
+Kf = flow.porosity / SS if SS > 0 else 0.0
 H = height()
 M = res["M"]
 cv = (res["k"] / MU) / (1.0 / M + SS)
