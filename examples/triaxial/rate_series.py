@@ -16,7 +16,7 @@ Writes <out>/rate_series.png and <out>/rate_series.md (table), each run in <out>
 step down by more than 3% of drained), the fastest run above drained by more than 10% and
 at most 10% above the cap; with --cap-reached also within 10% of the cap when its mean p
 at the peak is within 0.5 MPa of p_cav.
-Usage: rate_series.py [--out DIR] [--jobs 2] [--perms 1e-14,1e-15,...] [--check]"""
+Usage: rate_series.py [--out DIR] [--jobs 2] [--perms 1e-14,1e-15,...] [--ppextra '...'] [--check]"""
 import argparse
 import json
 import os
@@ -48,6 +48,8 @@ def args_():
     a.add_argument("--perms", default="1e-13,1e-14,1e-15,1e-16,1e-17")
     a.add_argument("--k-rock", type=float, default=1e-20, help="permeability of the rock the rates are quoted for")
     a.add_argument("--extra", default="", help="more -var NAME VALUE pairs for every run")
+    a.add_argument("--ppextra", default="force adjoint",
+                   help="more fix sp/porepressure keywords of the saturated runs (e.g. 'force adjoint h_over_d 1.5')")
     a.add_argument("--check", action="store_true")
     a.add_argument("--cap-reached", action="store_true")
     a.add_argument("--report-only", action="store_true")
@@ -63,7 +65,7 @@ def cases(a):
     for k in a.perms.split(","):
         c.append(("k" + k.strip(), ["-var", "sig3", repr(a.sig3), "-var", "p0", repr(a.p0),
                                     "-var", "fluid", os.path.join(HERE, "rate.inc"), "-var", "perm", k.strip(),
-                                    "-var", "pcav", repr(a.pcav), "-var", "ppextra", "force adjoint"]))
+                                    "-var", "pcav", repr(a.pcav), "-var", "ppextra", a.ppextra]))
     return c
 
 

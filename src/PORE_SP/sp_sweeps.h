@@ -199,7 +199,7 @@ const int NDIV = 17;
 // within R: for each owned i within R of the plane, f(i, i) (its own image), then for
 // each candidate k of i, f(i, k) and, for owned k, f(k, i) (f(a, b): the image of b in
 // a's row). For i and k on the same side the image distance is at least |d_i| + |d_k|,
-// so a pair with either end R or more from the plane is skipped.
+// so a pair with |d_i| + |d_k| >= R is skipped (every caller rejects images at R or more).
 template <class F>
 inline void for_image_pairs(const HalfPairList &L, const double *xs, int axis, double pos, double R, F f)
 {
@@ -211,7 +211,7 @@ inline void for_image_pairs(const HalfPairList &L, const double *xs, int axis, d
     for (int m = L.cfirst[i]; m < L.cfirst[i + 1]; ++m) {
       const int k = L.cj[m];
       const double dk = xs[3 * k + axis] - pos;
-      if (std::fabs(dk) >= R && dk * di >= 0.0) continue;
+      if (dk * di >= 0.0 && std::fabs(di) + std::fabs(dk) >= R) continue;
       f(i, k);
       if (k < nl) f(k, i);
     }
@@ -334,13 +334,21 @@ inline bool image_vector(const double *xi, const double *xj, double omj, const P
   return true;
 }
 
+// An image of the strain sweep, kept for the adjoint force of the same update: the
+// image of b in a's row across plane p, av = Omega_b (W'(|r|)/|r|) r (image_vector).
+struct ImageVec {
+  int a, b, p;
+  double av[3];
+};
+
 // Mirror-image term of source particle j for receiving particle i across plane pl
-// (see Plane and corrected_divergence), added to acc = {M (6, upper), B (9, row-major)}.
-inline void mirror_term(const double *xi, const double *ui, const double *xj, const double *uj,
-                        double omj, const Plane &pl, const Kernel &kern, int dim, double *acc)
+// (see Plane and corrected_divergence), added to acc = {M (6, upper), B (9, row-major)};
+// false when the image lies outside i's support. The image vector in r, av.
+inline bool mirror_term(const double *xi, const double *ui, const double *xj, const double *uj,
+                        double omj, const Plane &pl, const Kernel &kern, int dim, double *acc, double r[3],
+                        double av[3])
 {
-  double r[3], av[3];
-  if (!image_vector(xi, xj, omj, pl, kern, dim, r, av)) return;
+  if (!image_vector(xi, xj, omj, pl, kern, dim, r, av)) return false;
   const double r0 = r[0], r1 = r[1], r2 = r[2], a0 = av[0], a1 = av[1], a2 = av[2];
   acc[0] -= a0 * r0; acc[1] -= a0 * r1; acc[2] -= a0 * r2;
   acc[3] -= a1 * r1; acc[4] -= a1 * r2; acc[5] -= a2 * r2;
@@ -350,6 +358,7 @@ inline void mirror_term(const double *xi, const double *ui, const double *xj, co
   acc[6] += d0 * a0; acc[7] += d0 * a1; acc[8] += d0 * a2;
   acc[9] += d1 * a0; acc[10] += d1 * a1; acc[11] += d1 * a2;
   acc[12] += d2 * a0; acc[13] += d2 * a1; acc[14] += d2 * a2;
+  return true;
 }
 
 // Pair loop of half_divergence_diag. Per atom NDIV = 17 sums: M (6, upper, stored
@@ -436,7 +445,8 @@ struct DivOut {
 inline void half_divergence_diag(HalfPairList &L, const double *xs, const double *om, const double *u,
                                  int dim, const Plane *planes, int nplanes, const Kernel &kern,
                                  const double *kappa, const double *Ss, double *acc, const DivOut &out,
-                                 double lam_exact = std::numeric_limits<double>::infinity())
+                                 double lam_exact = std::numeric_limits<double>::infinity(),
+                                 std::vector<ImageVec> *images = nullptr)
 {
   const int nl = L.nlocal;
   if (dim == 3) {
@@ -466,7 +476,10 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
   for (int p = 0; p < nplanes; ++p) {
     const Plane &pl = planes[p];
     for_image_pairs(L, xs, pl.axis, pl.pos, kern.support(), [&](int a, int b) {
-      mirror_term(xs + 3 * a, u + 3 * a, xs + 3 * b, u + 3 * b, om[b], pl, kern, dim, acc + NDIV * a);
+      double r[3], av[3];
+      if (mirror_term(xs + 3 * a, u + 3 * a, xs + 3 * b, u + 3 * b, om[b], pl, kern, dim, acc + NDIV * a, r, av) &&
+          images)
+        images->push_back(ImageVec{a, b, p, {av[0], av[1], av[2]}});
     });
   }
   for (int i = 0; i < nl; ++i) {
@@ -655,7 +668,7 @@ inline void half_force_terms(const HalfPairList &L, const double *xs, const doub
 // the owned rows.
 inline void half_adjoint_force(const HalfPairList &L, const double *xs, const double *om, const double *q,
                                const double *Ls, int dim, const Plane *planes, int nplanes, const Kernel &kern,
-                               double *F, double *wallF)
+                               double *F, double *wallF, const std::vector<ImageVec> *images = nullptr)
 {
   const int nl = L.nlocal;
   const int *jj = L.j.data();
@@ -683,9 +696,8 @@ inline void half_adjoint_force(const HalfPairList &L, const double *xs, const do
     const Plane &pl = planes[p];
     const double mir = pl.mirror;
     // image of b in a's row: -q_a b on a, the transposed mirror on b, (1 + m) q_a b_n on the wall
-    auto term = [&](int a, int b) {
-      double r[3], av[3], bv[3];
-      if (!image_vector(xs + 3 * a, xs + 3 * b, om[b], pl, kern, dim, r, av)) return;
+    auto apply = [&](int a, int b, const double av[3]) {
+      double bv[3];
       sym_apply(Ls + 6 * static_cast<size_t>(a), av, bv);
       const double qa = q[a];
       if (a < nl) {
@@ -695,9 +707,19 @@ inline void half_adjoint_force(const HalfPairList &L, const double *xs, const do
       if (b < nl)
         for (int d = 0; d < dim; ++d) F[3 * b + d] += (d == pl.axis ? -mir : 1.0) * qa * bv[d];
     };
-    for_image_pairs(L, xs, pl.axis, pl.pos, kern.support(), [&](int a, int b) {
-      if (a < nl) term(a, b);
-    });
+    auto term = [&](int a, int b) {
+      double r[3], av[3];
+      if (image_vector(xs + 3 * a, xs + 3 * b, om[b], pl, kern, dim, r, av)) apply(a, b, av);
+    };
+    // the owned rows' images: those the strain sweep kept (the same geometry), in its order
+    if (images) {
+      for (const ImageVec &im : *images)
+        if (im.p == p) apply(im.a, im.b, im.av);
+    } else {
+      for_image_pairs(L, xs, pl.axis, pl.pos, kern.support(), [&](int a, int b) {
+        if (a < nl) term(a, b);
+      });
+    }
     // the ghost rows' images of owned b (their owners add the rows' own terms)
     for (int b = 0; b < nl; ++b)
       for (int m = L.cfirst[b]; m < L.cfirst[b + 1]; ++m)

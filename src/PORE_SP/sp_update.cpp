@@ -170,6 +170,8 @@ void FullGeometry::strain(Update &u, const Frame &f, Comm &c)
     u.frozen_.diagsum_.resize(nl);
   }
   if (P.adjoint) u.lsx.resize(6 * static_cast<size_t>(u.nall));
+  u.images_.clear();
+  u.images_ready_ = P.adjoint;
   DivOut out{u.div.data(),  u.diag.data(), u.Lf.data(), u.lam.data(), u.shep.data(), u.mtr.data(),
              keep ? u.frozen_.Ls_.data() : (P.adjoint ? u.lsx.data() : nullptr),
              keep ? u.frozen_.diagsum_.data() : nullptr};
@@ -178,7 +180,8 @@ void FullGeometry::strain(Update &u, const Frame &f, Comm &c)
   const double lam_exact = std::max(CORRECTION_FLOOR, std::max(P.surf_hi, WELL_CONDITIONED));
   SP_SWEEP(P.simd, half_divergence_diag, u.pairs, u.xs.data(), u.om.data(), u.disp.data(), P.dim,
            u.planes_.data(), static_cast<int>(u.planes_.size()), u.kern_,
-           P.kozeny ? u.kap.data() : nullptr, u.ss.data(), u.acc.data(), out, lam_exact);
+           P.kozeny ? u.kap.data() : nullptr, u.ss.data(), u.acc.data(), out, lam_exact,
+           P.adjoint ? &u.images_ : nullptr);
   u.omh.resize(nl);
   u.psi.resize(nl);
   for (int i = 0; i < nl; ++i) {
@@ -858,7 +861,9 @@ void Update::adjoint_force(const Frame &f, Comm &c)
   fadj.assign(3 * static_cast<size_t>(nlocal), 0.0);
   wall_fadj_.assign(f.walls.size(), 0.0);
   half_adjoint_force(pairs, xs.data(), om.data(), qw.data(), lsx.data(), P_.dim, planes_.data(),
-                     static_cast<int>(planes_.size()), kern_, fadj.data(), wall_fadj_.data());
+                     static_cast<int>(planes_.size()), kern_, fadj.data(), wall_fadj_.data(),
+                     images_ready_ ? &images_ : nullptr);
+  images_ready_ = false;  // a later force without a new strain sweep finds its own images
   if (!wall_fadj_.empty()) c.sum(wall_fadj_.data(), static_cast<int>(wall_fadj_.size()));
 }
 

@@ -267,6 +267,8 @@ class Update {
   std::vector<double> fint, asurf;  // interior force, surface vectors (3 per owned)
   std::vector<double> ga;        // force sweep scratch (6 per owned)
   std::vector<double> lsx, qw;   // force adjoint: strain correction (6) and weights, owned + ghost
+  std::vector<ImageVec> images_; // force adjoint: the strain sweep's wall images of the owned rows
+  bool images_ready_ = false;    // images_ are this geometry's (set by the strain sweep)
   std::vector<double> fadj;      // force adjoint: D^T q (3 per owned)
   double C[3][3];                // traction normalisation (closed-body identity)
   double abar[3];                // mean surface vector of the detected surface
