@@ -108,6 +108,16 @@ def figure():
     return plt
 
 
+def q_and_p(fig, ax, a, case, title):
+    """Labels of the two panels q and mean p against axial strain, then <out>/<case>/<case>.png."""
+    ax[0].set(xlabel="axial strain [%]", ylabel="q [MPa]", title=title)
+    ax[1].set(xlabel="axial strain [%]", ylabel="mean pore pressure [MPa]", title="pore pressure")
+    for x in ax:
+        x.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, case, case + ".png"), dpi=120)
+
+
 def effective(a, r, t):
     p0s = [float(x) for x in a.p0s.split(",")]
     md = ["| p0 [MPa] | sigma3 - p0 [MPa] | peak q, dry at sigma3 - p0 [MPa] | peak q, saturated [MPa] | "
@@ -171,16 +181,7 @@ def compaction(a, r, t):
     for nm, c in (("drained", "C2"), ("sealed", "C3")):
         ax[0].plot(100 * r[nm]["ea"], r[nm]["q"] / 1e6, color=c, label=nm)
         ax[1].plot(100 * r[nm]["ea"], r[nm]["p"] / 1e6, color=c, label=nm)
-    ax[0].set_xlabel("axial strain [%]")
-    ax[0].set_ylabel("q [MPa]")
-    ax[0].set_title(f"item 3: compaction weakening, $\\sigma_3$ {a.sig3 / 1e6:g} MPa, $p_0$ 5 MPa")
-    ax[0].legend(fontsize=8)
-    ax[1].set_xlabel("axial strain [%]")
-    ax[1].set_ylabel("mean pore pressure [MPa]")
-    ax[1].set_title("pore pressure")
-    ax[1].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(a.out, "compaction", "compaction.png"), dpi=120)
+    q_and_p(fig, ax, a, "compaction", f"item 3: compaction weakening, $\\sigma_3$ {a.sig3 / 1e6:g} MPa, $p_0$ 5 MPa")
     return md, bad
 
 
@@ -209,16 +210,7 @@ def scaling(a, r, t):
     for nm, (c, ls, lab) in sty.items():
         ax[0].plot(100 * r[nm]["ea"], r[nm]["q"] / 1e6, color=c, ls=ls, label=lab)
         ax[1].plot(100 * r[nm]["ea"], r[nm]["p"] / 1e6, color=c, ls=ls, label=lab)
-    ax[0].set_xlabel("axial strain [%]")
-    ax[0].set_ylabel("q [MPa]")
-    ax[0].set_title("item 6: time scaling, jacketed rig, drained ends")
-    ax[0].legend(fontsize=8)
-    ax[1].set_xlabel("axial strain [%]")
-    ax[1].set_ylabel("mean pore pressure [MPa]")
-    ax[1].legend(fontsize=8)
-    ax[1].set_title("pore pressure")
-    fig.tight_layout()
-    fig.savefig(os.path.join(a.out, "scaling", "scaling.png"), dpi=120)
+    q_and_p(fig, ax, a, "scaling", "item 6: time scaling, jacketed rig, drained ends")
     return md, bad
 
 
