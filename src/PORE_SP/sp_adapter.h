@@ -19,15 +19,18 @@ namespace PoreSP {
 
 // Thermo/variable vector f_ID[1..NTHERMO] of the fix: 1 mean p, 2 min p, 3 max p, 4
 // particles with a cavity, 5 at the porosity clamp, 6 mean porosity, 7 sub-cycles of the
-// last update, 8 explicit diffusion limit [s], 9 stored fluid volume sum Omega (S_s (p -
-// p_ref) - c), 10 traction scale, 11 cavity volume, 12 mean DEM volumetric strain, 13
-// mean bulk strain, 14 body volume, 15 surface grains (sum of the surface indicator).
-const int NTHERMO = 15;
+// last update (its CG iterations with diffusion implicit), 8 explicit diffusion limit [s],
+// 9 stored fluid volume sum Omega (S_s (p - p_ref) - c), 10 traction scale, 11 cavity
+// volume, 12 mean DEM volumetric strain, 13 mean bulk strain, 14 body volume, 15 surface
+// grains (sum of the surface indicator), 16 relative defect of the last CG solve (0 with
+// diffusion explicit; sp_implicit.h).
+const int NTHERMO = 16;
 inline double thermo_value(const Stats &s, double body_volume, int n)
 {
   const double v[NTHERMO] = {s.p_mean,       s.p_min,        s.p_max,        s.n_cavitated, s.n_clamped,
                              s.n_mean,       s.substeps,     s.dt_limit,     s.fluid_volume, s.surface_scale,
-                             s.cavity_volume, s.epsv_mean,   s.epsb_mean,    body_volume,    s.n_surface};
+                             s.cavity_volume, s.epsv_mean,   s.epsb_mean,    body_volume,    s.n_surface,
+                             s.cg_defect};
   return (n >= 0 && n < NTHERMO) ? v[n] : 0.0;
 }
 

@@ -63,7 +63,7 @@ void parse(int narg, const char *const *arg, Deck &d)
   P.n0 = -1.0;  // required
   P.k0 = -1.0;  // required
   double alpha_in = std::numeric_limits<double>::quiet_NaN(), Kd_in = alpha_in;
-  bool have_h = false, have_hod = false;
+  bool have_h = false, have_hod = false, have_cg = false;
   for (int iarg = 0; iarg < narg;) {
     const char *kw = arg[iarg];
     auto need = [&](int n) {
@@ -148,6 +148,18 @@ void parse(int narg, const char *const *arg, Deck &d)
     } else if (is("every")) {
       need(1);
       if (!parse_positive_int(v, d.nevery)) fail("keyword '%s' expects a positive integer, got '%s'", kw, v);
+    } else if (is("diffusion")) {
+      need(1);
+      P.implicit = !choice(kw, v, "explicit", "implicit");
+    } else if (is("cg_tol")) {
+      need(1);
+      P.cg_tol = number(kw, v);
+      if (!(P.cg_tol > 0.0 && P.cg_tol < 1.0)) fail("cg_tol must lie in (0,1), got '%s'", v);
+      have_cg = true;
+    } else if (is("cg_maxiter")) {
+      need(1);
+      if (!parse_positive_int(v, P.cg_maxiter)) fail("keyword '%s' expects a positive integer, got '%s'", kw, v);
+      have_cg = true;
     } else if (is("geometry_tol")) {
       need(1);
       P.geometry_tol = number(kw, v);
@@ -188,6 +200,7 @@ void parse(int narg, const char *const *arg, Deck &d)
     iarg += used;
   }
   if (have_h && have_hod) fail("give either h or h_over_d, not both");
+  if (have_cg && !P.implicit) fail("cg_tol and cg_maxiter need diffusion implicit");
   if (P.adjoint && P.geometry_tol > 0.0) fail("force adjoint needs geometry_tol 0 (a new geometry at every update)");
   if (have_h) d.h_over_d = 0.0;
   if (P.n0 < 0.0) fail("keyword n0 (initial porosity) is required");

@@ -512,12 +512,36 @@ Status Update::diffuse(const Frame &f, double *const *rows, double dt, Comm &c)
   c.max(&dmax, 1);
   dt_limit_ = (dmax > 0.0) ? 1.0 / dmax : std::numeric_limits<double>::infinity();
   nsub_ = 0;
+  cg_defect_ = 0.0;
   if (dt <= 0.0 || dmax <= 0.0) return st;
   if (!std::isfinite(dmax)) {
     st.code = Status::NONFINITE;
     st.message = "non-finite diffusion coefficients (porosity, Omega or permeability out of range)";
     return st;
   }
+  return P_.implicit ? implicit_step(f, rows, dt, c) : explicit_cycles(f, rows, dt, c);
+}
+
+void Update::diffusion_rate(const double *v, bool affine, double *out) const
+{
+  SP_SWEEP(P_.simd, half_apply, pairs, om.data(), v, ssd.data(), out);
+  for (const ImageTerm &t : img_) out[t.i] += affine ? image_rate(t, v) : -t.c * (v[t.j] + v[t.i]);
+  for (const WallMomentTerm &t : wmom_) out[t.i] += affine ? wall_moment_rate(t, v) : -t.k * v[t.i];
+}
+
+// Cavitation of owned row i on the working pressure (p = u + rho_f g.x with gravity).
+void Update::cavitate(const Frame &f, double *const *rows, int i)
+{
+  const double h = P_.gravity() ? gx(f.x + 3 * i) : 0.0;
+  double p = u[i] + h;
+  cavitation(p, rows[i][COL_CAV], ss[i], P_.p_cav);
+  u[i] = p - h;
+}
+
+// Explicit Euler sub-cycles below the stability limit, cavitation after each.
+Status Update::explicit_cycles(const Frame &f, double *const *rows, double dt, Comm &c)
+{
+  Status st;
   const double want = std::ceil(dt / (P_.substep_safety * dt_limit_));
   if (want > P_.max_substeps) {
     st.code = Status::SUBSTEPS;
@@ -533,22 +557,63 @@ Status Update::diffuse(const Frame &f, double *const *rows, double dt, Comm &c)
   lap_.resize(nlocal);
   for (int sub = 0; sub < nsub_; ++sub) {
     if (sub > 0) c.forward(u.data(), 1);
-    SP_SWEEP(P_.simd, half_apply, pairs, om.data(), u.data(), ssd.data(), lap_.data());
-    for (const ImageTerm &t : img_) lap_[t.i] += image_rate(t, u.data());
-    for (const WallMomentTerm &t : wmom_) lap_[t.i] += wall_moment_rate(t, u.data());
+    diffusion_rate(u.data(), true, lap_.data());
     for (int i = 0; i < nlocal; ++i) {
       if (!free_[i]) continue;
       u[i] += dts * lap_[i];
-      if (cav) {
-        const double h = grav ? gx(f.x + 3 * i) : 0.0;
-        double p = u[i] + h;
-        cavitation(p, rows[i][COL_CAV], ss[i], P_.p_cav);
-        u[i] = p - h;
-      }
+      if (cav) cavitate(f, rows, i);
     }
   }
   for (int i = 0; i < nlocal; ++i)
     if (free_[i]) rows[i][COL_P] = u[i] + (grav ? gx(f.x + 3 * i) : 0.0);
+  c.forward(u.data(), 1);
+  return st;
+}
+
+// Backward Euler over the whole interval (sp_implicit.h), then cavitation once: the
+// cavity is a constraint on p, not part of the linear system, so it is split off as the
+// explicit step splits it off per sub-cycle (first order in dt either way).
+Status Update::implicit_step(const Frame &f, double *const *rows, double dt, Comm &c)
+{
+  Status st;
+  std::vector<double> w(nlocal);
+  for (int i = 0; i < nlocal; ++i) w[i] = om[i] * ssd[i];
+  lap_.resize(nlocal);
+  diffusion_rate(u.data(), true, lap_.data());  // R(u_old); u is forwarded
+  u0_.assign(u.begin(), u.end());
+  std::vector<double> d(nlocal);
+  const CGResult r = backward_euler_cg(
+      nlocal, nall, free_.data(), w.data(), diag.data(), dt, lap_.data(),
+      [this](const double *v, double *out) { diffusion_rate(v, false, out); }, c, P_.cg_tol, P_.cg_maxiter, cg_,
+      d.data());
+  nsub_ = r.iterations;
+  cg_defect_ = r.defect;
+  if (!r.converged) {
+    st.code = Status::CG;
+    char msg[320];
+    if (r.indefinite)
+      snprintf(msg, sizeof(msg), "implicit diffusion: the system is not positive definite at CG iteration %d "
+               "(non-finite coefficients, or drained-wall first-moment terms below -A_ii)", r.iterations);
+    else
+      snprintf(msg, sizeof(msg), "implicit diffusion: CG did not converge in %d iterations (relative defect %g, "
+               "cg_tol %g; explicit limit %g s, interval %g s)", r.iterations, r.defect, P_.cg_tol, dt_limit_, dt);
+    st.message = msg;
+    return st;
+  }
+  // The fluxes of the interval evaluated at the solution u*: u_new = u_old + dt R(u*) is
+  // in flux form, so the fluid leaving one row enters another to round-off whatever
+  // cg_tol, and u_new - u* = -F(u*) is within the stopping test's bound.
+  for (int i = 0; i < nlocal; ++i)
+    if (free_[i]) u[i] = u0_[i] + d[i];
+  c.forward(u.data(), 1);
+  diffusion_rate(u.data(), true, lap_.data());
+  const bool grav = P_.gravity(), cav = std::isfinite(P_.p_cav);
+  for (int i = 0; i < nlocal; ++i) {
+    if (!free_[i]) continue;
+    u[i] = u0_[i] + dt * lap_[i];
+    if (cav) cavitate(f, rows, i);
+    rows[i][COL_P] = u[i] + (grav ? gx(f.x + 3 * i) : 0.0);
+  }
   c.forward(u.data(), 1);
   return st;
 }
@@ -1004,6 +1069,11 @@ std::string error_text(const Status &s, long step, double dt_every, int every, d
              step, m, dt_every, dt_fluid);
   else if (s.code == Status::MODE)
     snprintf(msg, sizeof(msg), "Fix sp/porepressure: %s (step %ld)", m, step);
+  else if (s.code == Status::CG)
+    snprintf(msg, sizeof(msg),
+             "Fix sp/porepressure: %s at step %ld; raise cg_maxiter or cg_tol, use a smaller 'every', or diffusion "
+             "explicit",
+             m, step);
   else if (s.code == Status::SUBSTEPS)
     snprintf(msg, sizeof(msg),
              "Fix sp/porepressure: %s at step %ld; lower the permeability (or scale time, see the doc) or use a "
@@ -1076,6 +1146,7 @@ Stats Update::stats(const Frame &f, double *const *rows, Comm &c) const
   t.epsv_mean = s[7] / n;
   t.epsb_mean = s[8] / n;
   t.n_surface = s[9];
+  t.cg_defect = cg_defect_;
   return t;
 }
 

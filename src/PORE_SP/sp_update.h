@@ -16,7 +16,8 @@
 //   strain     deps_i = tr(L_i B_i(du)), the corrected divergence of the displacement
 //              since the last update, with wall images (exact for affine motion)
 //   source     n (1/K_f - 1/K_s) dp = -alpha deps  (DEM form of Biot's storage)
-//   diffusion  S_s dp/dt = div(kappa grad (p - rho_f g.x)), explicit, sub-cycled
+//   diffusion  S_s dp/dt = div(kappa grad (p - rho_f g.x)), explicit and sub-cycled, or
+//              backward Euler over the interval (keyword diffusion implicit, sp_implicit.h)
 //   cavitation p >= p_cav, the deficit kept as a cavity volume that refills first
 //   modes      undrained: no diffusion; drained: p = the drained boundaries' value
 //   force      F_i = -Omega^_i L_i G_i                  (corrected difference gradient)
@@ -35,6 +36,7 @@
 
 #include "sp_comm.h"
 #include "sp_frozen.h"
+#include "sp_implicit.h"
 #include "sp_kernel.h"
 #include "sp_pairlist.h"
 #include "sp_sweeps.h"
@@ -88,6 +90,9 @@ struct Params {
   bool simd = false;              // AVX2 + FMA twins of the sweeps (sp_simd.h)
   double substep_safety = 0.9;
   double max_substeps = 1.0e4;
+  bool implicit = false;          // diffusion implicit: backward Euler by CG (sp_implicit.h)
+  double cg_tol = 1.0e-10;        // its relative defect (sp_implicit.h: stopping test)
+  int cg_maxiter = 10000;
   double rho_f = 0.0;             // fluid density for gravity [kg/m^3]
   double g[3] = {0.0, 0.0, 0.0};  // gravity [m/s^2]
   double max_compaction = 0.05;   // compressive strain per update taken as unstable
@@ -128,7 +133,7 @@ struct Frame {
 };
 
 struct Status {
-  enum Code { OK = 0, UNSTABLE, NONFINITE, SUBSTEPS, MODE } code = OK;
+  enum Code { OK = 0, UNSTABLE, NONFINITE, SUBSTEPS, MODE, CG } code = OK;
   std::string message;
 };
 
@@ -142,12 +147,13 @@ struct Stats {
   double n_cavitated = 0;   // particles with a cavity
   double n_clamped = 0;     // particles at the porosity clamp
   double n_mean = 0;
-  double substeps = 0, dt_limit = 0;
+  double substeps = 0, dt_limit = 0;  // substeps: CG iterations with diffusion implicit
   double fluid_volume = 0;  // sum Omega^ (S_s (p - p_ref) - c) [m^3]
   double cavity_volume = 0; // sum Omega^ c [m^3]
   double surface_scale = 0; // mean diagonal of C over the bounded axes
   double epsv_mean = 0, epsb_mean = 0;
   double n_surface = 0;     // sum of psi
+  double cg_defect = 0;     // relative defect of the last CG solve (diffusion implicit)
 };
 
 class Update;
@@ -216,7 +222,13 @@ class Update {
 
   // Stats of the state in rows (collective).
   Stats stats(const Frame &f, double *const *rows, Comm &c) const;
+  // sub-cycles of the last update's diffusion, or its CG iterations (diffusion implicit)
   int last_substeps() const { return nsub_; }
+  // diffusion implicit: the relative defect the last solve reached (sp_implicit.h)
+  double last_defect() const { return cg_defect_; }
+  // The last update's diffusion rate out = A v (+ b with affine) on the owned rows, for
+  // v of owned + ghost rows: the operator both steps apply (unit tests assemble it).
+  void diffusion_rate(const double *v, bool affine, double *out) const;
   double last_dt_limit() const { return dt_limit_; }
   long refreshes() const { return nrefresh_; }
   long kept_rebuilds() const { return frozen_.kept(); }
@@ -300,6 +312,9 @@ class Update {
   long nrefresh_ = 0;
   bool frozen_now_ = false;
   double t_diffuse_ = 0.0;
+  double cg_defect_ = 0.0;
+  CGWork cg_;
+  std::vector<double> u0_;       // implicit step: u at the start of the interval
 
   void refresh(const Frame &f, double *const *rows, Comm &c);
   bool candidates_valid(const Frame &f, Comm &c) const;
@@ -307,6 +322,9 @@ class Update {
   void displacement(const Frame &f, double *const *rows, Comm &c, bool need);
   Status source(const Frame &f, double *const *rows, double dt, Comm &c);
   Status diffuse(const Frame &f, double *const *rows, double dt, Comm &c);
+  Status explicit_cycles(const Frame &f, double *const *rows, double dt, Comm &c);
+  Status implicit_step(const Frame &f, double *const *rows, double dt, Comm &c);
+  void cavitate(const Frame &f, double *const *rows, int i);
   void traction_normalisation(const Frame &f, Comm &c, bool scale);
   void calibrate(const Frame &f, Comm &c);
   void wall_pressures(const Frame &f, double *const *rows, Comm &c);

@@ -116,6 +116,7 @@ lmp_error(pp_gravity_not_gravity "${PPF} gravity 1000 wz" "gravity 'wz' is not a
 lmp_error(pp_gravity_missing "${PPF} gravity 1000 nosuch" "gravity 'nosuch' is not a fix gravity")
 lmp_error(pp_wall_not_wall "${PPF} wall grav" "wall 'grav' is not a fix sp/wall/servo")
 lmp_error(pp_unknown_kw "${PPF} foo 1" "unknown keyword 'foo'")
+lmp_error(pp_diffusion "${PPF} diffusion crank" "diffusion must be explicit or implicit")
 lmp_error(pp_atom_style "${PPF}" "requires an atom style with per-particle radius" astyle=atomic)
 
 # ---------------- pair_style bond/gran on LAMMPS (issue 14)

@@ -75,6 +75,14 @@ TEST(Deck, WhatEachKeywordSets)
   Deck g;
   ASSERT_EQ(parse("n0 0.3 permeability 2e-12 force gradient", g), "");
   EXPECT_FALSE(g.P.adjoint);
+  Deck im;
+  ASSERT_EQ(parse("n0 0.3 permeability 2e-12 diffusion implicit cg_tol 1e-8 cg_maxiter 300", im), "");
+  EXPECT_TRUE(im.P.implicit);
+  EXPECT_EQ(im.P.cg_tol, 1e-8);
+  EXPECT_EQ(im.P.cg_maxiter, 300);
+  Deck ex;
+  ASSERT_EQ(parse("n0 0.3 permeability 2e-12 diffusion explicit", ex), "");
+  EXPECT_FALSE(ex.P.implicit);
 }
 
 TEST(Deck, Defaults)
@@ -94,6 +102,9 @@ TEST(Deck, Defaults)
   EXPECT_TRUE(d.gravity_fix.empty());
   EXPECT_EQ(d.P.mode, MODE_COUPLED);
   EXPECT_TRUE(std::isnan(d.P.Kd));
+  EXPECT_FALSE(d.P.implicit);  // diffusion explicit
+  EXPECT_EQ(d.P.cg_tol, 1e-10);
+  EXPECT_EQ(d.P.cg_maxiter, 10000);
   Deck m;
   ASSERT_EQ(parse("n0 0.1 permeability 1e-15 mode undrained Kd 1e10", m), "");
   EXPECT_EQ(m.P.mode, MODE_UNDRAINED);
@@ -131,6 +142,13 @@ TEST(Deck, ErrorTexts)
   EXPECT_EQ(err("mode fast"), "mode 'fast' unknown (coupled, undrained or drained)");
   EXPECT_EQ(err("mode drained wall top"), "mode drained needs a drained boundary (keyword drained or drained_wall)");
   EXPECT_NE(err("gradient symmetric").find("was removed"), std::string::npos);
+  EXPECT_EQ(err("diffusion crank"), "diffusion must be explicit or implicit");
+  EXPECT_EQ(err("diffusion implicit cg_tol 0"), "cg_tol must lie in (0,1), got '0'");
+  EXPECT_EQ(err("diffusion implicit cg_tol 1"), "cg_tol must lie in (0,1), got '1'");
+  EXPECT_EQ(err("diffusion implicit cg_tol abc"), "keyword 'cg_tol' expects a number, got 'abc'");
+  EXPECT_EQ(err("diffusion implicit cg_maxiter 0"), "keyword 'cg_maxiter' expects a positive integer, got '0'");
+  EXPECT_EQ(err("diffusion implicit cg_maxiter 2.5"), "keyword 'cg_maxiter' expects a positive integer, got '2.5'");
+  EXPECT_EQ(err("cg_tol 1e-8"), "cg_tol and cg_maxiter need diffusion implicit");
   // Biot: alpha < 1 needs finite grains (alpha = 1 - K_d/K_s); Kd and biot together are checked
   EXPECT_EQ(err("biot 0.7"), "biot < 1 needs a finite grain modulus Ks (alpha = 1 - Kd/Ks; with Ks inf, alpha = 1)");
   EXPECT_EQ(err("biot 1.5"), "biot coefficient must lie in (0,1], got 1.5");
