@@ -144,6 +144,31 @@ add_test(NAME water_rigid_drain_mpi_np2
 set_tests_properties(water_rigid_drain_mpi_np2 PROPERTIES FIXTURES_REQUIRED water_rigid_drain
                      ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
 
+# diffusion implicit (issue 13): the same rigid column by backward Euler, updated every 20
+# steps (an interval of 8.9 explicit limits: 31 CG iterations per update, where explicit
+# sub-cycles 10 times), within the same 1%. Measured 0.40/0.30/0.29% (explicit at every 5:
+# 0.62/0.31/0.22%). On 2 ranks the CG's sums run in another order, so the pressures are not
+# bit-equal: each solve lands within cg_tol (1e-10) of the backward-Euler state in its
+# W-norm, and 1e-8 of the largest pressure bounds that over the run's 450 contracting
+# updates. Dumps every 100 steps: at an update.
+foreach(np 1 2)
+  set(name water_rigid_drain_implicit)
+  if(np EQUAL 2)
+    set(name water_rigid_drain_implicit_np2)
+  endif()
+  poresp_deck_test(NAME ${name} DECK rigid_drain.in NP ${np} VARS every=20 ndump=100 "extra=diffusion implicit"
+                   FILES materials_stiff.inc ${CASES}/pp_oedo_prep_fine/oedo.restart
+                   CHECK check_rigid_drain.py CHECK_ARGS 0.01)
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED oedo_pack_fine FIXTURES_SETUP ${name})
+endforeach()
+add_test(NAME water_rigid_drain_implicit_mpi_np2
+         COMMAND ${PORESP_PYTHON} ${PROJECT_SOURCE_DIR}/unittest/porepressure/compare_fields.py
+                 ${CASES}/water_rigid_drain_implicit final.txt 1e-8 f_pp[1]
+         WORKING_DIRECTORY ${CASES}/water_rigid_drain_implicit_np2)
+set_tests_properties(water_rigid_drain_implicit_mpi_np2 PROPERTIES
+                     FIXTURES_REQUIRED "water_rigid_drain_implicit;water_rigid_drain_implicit_np2"
+                     ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/unittest)
+
 # Kozeny-Carman (issue 11, item 8) through the fine column after a drained load step
 # from sigma0 = 20 MPa, then held rigid: q = +4 MPa compacts it (n 0.05 -> 0.0448,
 # k/k0 = 0.713): the diffusivity fitted to the inflow within 5% of the law's (measured
