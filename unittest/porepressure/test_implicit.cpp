@@ -236,7 +236,7 @@ TEST(Implicit, ConservesFluidInClosedPack)
 
 // (3a) With a drained wall, implicit and explicit agree as dt -> 0 at first order: the
 // difference at a fixed time halves with dt (backward Euler's error; the explicit
-// reference runs at a tenth of its limit, so its own error is 30x smaller).
+// reference runs at a tenth of its limit, so its own error is at least 47x smaller).
 TEST(Implicit, FirstOrderAgainstExplicit)
 {
   const TestPack base = random_pack(600, 0.5e-3, 0.58, 33, nullptr, 0.2, 2.0);
