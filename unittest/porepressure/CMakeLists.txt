@@ -61,6 +61,12 @@ pp_compare(pp_diffusion_frozen_same pp_diffusion_frozen pp_diffusion_np1 1e-10 $
 pp_compare(pp_diffusion_frozen_force pp_diffusion_frozen pp_diffusion_np1 1e-6 ${PP_FORCE})
 pp_compare(pp_diffusion_frozen_mpi_np2 pp_diffusion_frozen_np2 pp_diffusion_frozen 1e-10 ${PP_FIELDS})
 pp_compare(pp_diffusion_frozen_mpi_np2_force pp_diffusion_frozen_np2 pp_diffusion_frozen 1e-6 ${PP_FORCE})
+# diffusion implicit on the same deck (every 1: well below the explicit limit, so backward
+# Euler's first-order error stays small): the same 2%; the LAMMPS run of it equals this one
+# to 1e-8 (lmp_diffusion_implicit_vs_liggghts; CG sums over another atom order, not bit-equal)
+poresp_deck_test(NAME pp_diffusion_implicit DECK ${EX}/diffusion/diffusion.in VARS "extra=diffusion implicit"
+                 FILES ${EX}/diffusion/pack_lattice.inc CHECK check_diffusion.py)
+set_tests_properties(pp_diffusion_implicit PROPERTIES FIXTURES_SETUP pp_diffusion_implicit)
 
 # The same diffusion in a 'dimension 2' deck (2D kernels, disc areas), 1 and 2 ranks,
 # and frozen (the 2D frozen sweeps) on 1 rank.
