@@ -67,6 +67,12 @@ pp_compare(pp_diffusion_frozen_mpi_np2_force pp_diffusion_frozen_np2 pp_diffusio
 poresp_deck_test(NAME pp_diffusion_implicit DECK ${EX}/diffusion/diffusion.in VARS "extra=diffusion implicit"
                  FILES ${EX}/diffusion/pack_lattice.inc CHECK check_diffusion.py)
 set_tests_properties(pp_diffusion_implicit PROPERTIES FIXTURES_SETUP pp_diffusion_implicit)
+# and on the frozen geometry (geometry_tol 0.05): the same pressures to 1e-8 (round-off
+# through the CG)
+poresp_deck_test(NAME pp_diffusion_implicit_frozen DECK ${EX}/diffusion/diffusion.in
+                 VARS gtol=0.05 "extra=diffusion implicit" FILES ${EX}/diffusion/pack_lattice.inc CHECK check_diffusion.py)
+set_tests_properties(pp_diffusion_implicit_frozen PROPERTIES FIXTURES_SETUP pp_diffusion_implicit_frozen)
+pp_compare(pp_diffusion_implicit_frozen_same pp_diffusion_implicit_frozen pp_diffusion_implicit 1e-8 ${PP_FIELDS})
 
 # The same diffusion in a 'dimension 2' deck (2D kernels, disc areas), 1 and 2 ranks,
 # and frozen (the 2D frozen sweeps) on 1 rank.
