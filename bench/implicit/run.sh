@@ -41,16 +41,16 @@ run soft_drained "$EX"/terzaghi/{load.in,materials.inc} "$OUT/prep/oedo.restart"
 RIGID=("$W"/rigid_drain.in "$W"/materials_stiff.inc "$OUT/prep_fine/oedo.restart" --
        -in rigid_drain.in -var ndump 100)
 for e in 5 20 100; do run rigid_explicit_e$e "${RIGID[@]}" -var every $e; done
-for e in 20 100 500; do run rigid_implicit_e${e}_tol1e-10 "${RIGID[@]}" -var every $e -var extra "diffusion implicit"; done
+for e in 20 100 500; do run rigid_implicit_e${e}_tol1e-10 "${RIGID[@]}" -var every $e -var ppextra "diffusion implicit"; done
 for t in 1e-6 1e-8; do
-  run rigid_implicit_e100_tol$t "${RIGID[@]}" -var every 100 -var extra "diffusion implicit cg_tol $t"
+  run rigid_implicit_e100_tol$t "${RIGID[@]}" -var every 100 -var ppextra "diffusion implicit cg_tol $t"
 done
 
 SOFT=("$EX"/terzaghi/{load.in,materials.inc} "$OUT/prep/oedo.restart" --
       -in load.in -var Kf 2.2e9 -var nrun 3600 -var ndump 100)
 run soft_explicit_e5 "${SOFT[@]}"
-for t in 1e-6 1e-8 1e-10; do run soft_implicit_e5_tol$t "${SOFT[@]}" -var extra "diffusion implicit cg_tol $t"; done
-run soft_implicit_e1_tol1e-8 "${SOFT[@]}" -var every 1 -var extra "diffusion implicit cg_tol 1e-8"
+for t in 1e-6 1e-8 1e-10; do run soft_implicit_e5_tol$t "${SOFT[@]}" -var ppextra "diffusion implicit cg_tol $t"; done
+run soft_implicit_e1_tol1e-8 "${SOFT[@]}" -var every 1 -var ppextra "diffusion implicit cg_tol 1e-8"
 
 STIFF=("$W"/oedo_load.in "$W"/materials_stiff.inc "$OUT/prep/oedo.restart" --
        -in oedo_load.in -var coupled 1 -var q 2e6 -var perm 8e-14 -var nrun 27500 -var Kf 2.2e9 -var n0 0.39
@@ -58,7 +58,7 @@ STIFF=("$W"/oedo_load.in "$W"/materials_stiff.inc "$OUT/prep/oedo.restart" --
 run stiff_drained "$W"/oedo_load.in "$W"/materials_stiff.inc "$OUT/prep/oedo.restart" -- \
   -in oedo_load.in -var coupled 0 -var q 2e6 -var nrun 4000
 run stiff_explicit_e5 "${STIFF[@]}" -var every 5
-run stiff_implicit_e5_tol1e-10 "${STIFF[@]}" -var every 5 -var extra "diffusion implicit"
-run stiff_implicit_e1_tol1e-10 "${STIFF[@]}" -var every 1 -var extra "diffusion implicit"
+run stiff_implicit_e5_tol1e-10 "${STIFF[@]}" -var every 5 -var ppextra "diffusion implicit"
+run stiff_implicit_e1_tol1e-10 "${STIFF[@]}" -var every 1 -var ppextra "diffusion implicit"
 
 /usr/bin/python3 "$HERE/report.py" "$OUT" "$HERE"

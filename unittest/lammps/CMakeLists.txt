@@ -56,7 +56,7 @@ lmp_compare(lmp_diffusion_mpi_np2 lmp_diffusion_np2 lmp_diffusion_np1 dump.400.t
 lmp_compare(lmp_diffusion_vs_liggghts lmp_diffusion_np1 pp_diffusion_np1 dump.400.txt 1e-10 ${PP_FIELDS} ${PP_FORCE})
 # the same with diffusion implicit (keywords parsed host-free: the LAMMPS adapter has no code
 # of its own for it), against the LIGGGHTS run to 1e-8
-poresp_deck_test(NAME lmp_diffusion_implicit EXE lmp-poresp DECK diffusion.in NP 1 VARS "extra=diffusion implicit"
+poresp_deck_test(NAME lmp_diffusion_implicit EXE lmp-poresp DECK diffusion.in NP 1 VARS "ppextra=diffusion implicit"
                  FILES pack_lattice.inc CHECK ${PP}/check_diffusion.py TIMEOUT 300)
 set_tests_properties(lmp_diffusion_implicit PROPERTIES FIXTURES_SETUP lmp_diffusion_implicit)
 lmp_compare(lmp_diffusion_implicit_vs_liggghts lmp_diffusion_implicit pp_diffusion_implicit dump.400.txt 1e-8

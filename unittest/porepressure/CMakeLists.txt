@@ -64,13 +64,13 @@ pp_compare(pp_diffusion_frozen_mpi_np2_force pp_diffusion_frozen_np2 pp_diffusio
 # diffusion implicit on the same deck (every 1: well below the explicit limit, so backward
 # Euler's first-order error stays small): the same 2%; the LAMMPS run of it equals this one
 # to 1e-8 (lmp_diffusion_implicit_vs_liggghts; CG sums over another atom order, not bit-equal)
-poresp_deck_test(NAME pp_diffusion_implicit DECK ${EX}/diffusion/diffusion.in VARS "extra=diffusion implicit"
+poresp_deck_test(NAME pp_diffusion_implicit DECK ${EX}/diffusion/diffusion.in VARS "ppextra=diffusion implicit"
                  FILES ${EX}/diffusion/pack_lattice.inc CHECK check_diffusion.py)
 set_tests_properties(pp_diffusion_implicit PROPERTIES FIXTURES_SETUP pp_diffusion_implicit)
 # and on the frozen geometry (geometry_tol 0.05): the same pressures to 1e-8 (round-off
 # through the CG)
 poresp_deck_test(NAME pp_diffusion_implicit_frozen DECK ${EX}/diffusion/diffusion.in
-                 VARS gtol=0.05 "extra=diffusion implicit" FILES ${EX}/diffusion/pack_lattice.inc CHECK check_diffusion.py)
+                 VARS gtol=0.05 "ppextra=diffusion implicit" FILES ${EX}/diffusion/pack_lattice.inc CHECK check_diffusion.py)
 set_tests_properties(pp_diffusion_implicit_frozen PROPERTIES FIXTURES_SETUP pp_diffusion_implicit_frozen)
 pp_compare(pp_diffusion_implicit_frozen_same pp_diffusion_implicit_frozen pp_diffusion_implicit 1e-8 ${PP_FIELDS})
 

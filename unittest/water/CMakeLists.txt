@@ -156,7 +156,7 @@ foreach(np 1 2)
   if(np EQUAL 2)
     set(name water_rigid_drain_implicit_np2)
   endif()
-  poresp_deck_test(NAME ${name} DECK rigid_drain.in NP ${np} VARS every=20 ndump=100 "extra=diffusion implicit"
+  poresp_deck_test(NAME ${name} DECK rigid_drain.in NP ${np} VARS every=20 ndump=100 "ppextra=diffusion implicit"
                    FILES materials_stiff.inc ${CASES}/pp_oedo_prep_fine/oedo.restart
                    CHECK check_rigid_drain.py CHECK_ARGS 0.01)
   set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED oedo_pack_fine FIXTURES_SETUP ${name})
