@@ -150,7 +150,7 @@ set_tests_properties(water_rigid_drain_mpi_np2 PROPERTIES FIXTURES_REQUIRED wate
 # 0.62/0.31/0.22%). On 2 ranks the CG's sums run in another order, so the pressures are not
 # bit-equal: each solve lands within cg_tol (1e-10) of the backward-Euler state in its
 # W-norm, and 1e-8 of the largest pressure bounds that over the run's 450 contracting
-# updates. Dumps every 100 steps: at an update.
+# updates (measured 5.5e-15). Dumps every 100 steps: at an update.
 foreach(np 1 2)
   set(name water_rigid_drain_implicit)
   if(np EQUAL 2)
