@@ -24,7 +24,16 @@ MARK = "## Notes (kept when the file is regenerated)"
 
 
 def timestep(d):
-    return [float(l.split()[1]) for l in open(f"{d}/log.lammps", errors="replace") if l.startswith("timestep")][-1]
+    """the last timestep command of the log (its echo before variable substitution skipped)"""
+    vals = []
+    for line in open(f"{d}/log.lammps", errors="replace"):
+        w = line.split()
+        if len(w) > 1 and w[0] == "timestep":
+            try:
+                vals.append(float(w[1]))
+            except ValueError:
+                pass
+    return vals[-1]
 
 
 def cost(d):
