@@ -228,8 +228,8 @@ inline std::string run_time_lines(const Params &P, const Update &core, long nupd
   if (P.geometry_tol > 0.0 && nupd > 0) {
     snprintf(msg, sizeof(msg),
              "\nFix sp/porepressure: geometry refreshed at %ld of %ld updates (geometry_tol %g; largest relative "
-             "displacement at the last frozen update %.3g h; kept over %ld list rebuilds of %s)",
-             core.refreshes() - nrefresh0, nupd, P.geometry_tol, core.last_rel(), core.kept_rebuilds(), host);
+             "displacement at the last frozen update %.3g h; and at every list rebuild of %s)",
+             core.refreshes() - nrefresh0, nupd, P.geometry_tol, core.last_rel(), host);
     out += msg;
   }
   return out;

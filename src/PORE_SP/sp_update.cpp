@@ -253,20 +253,16 @@ void FrozenGeometry::capture(Update &u, const Frame &f)
 // wrapped across a periodic boundary keeps its index but jumps by a box length.
 bool FrozenGeometry::usable(Update &u, const Frame &f, Comm &c)
 {
-  double change = (!valid_ || need_refresh_ || f.nall != static_cast<int>(tag_.size()) ||
+  // Every host list rebuild ends the reference, also where no atom changed its slot: a
+  // rebuild migrates atoms on one number of ranks and not on another, and refreshing at
+  // the rebuilds alone (a global decision of the host) keeps the refreshes, and so the
+  // fields, the same on any number of ranks. (Slots and periodic remaps change only there.)
+  double change = (!valid_ || need_refresh_ || f.host_rebuilt || f.nall != static_cast<int>(tag_.size()) ||
                    f.nlocal != static_cast<int>(Dprev_.size()) ||
                    f.walls.size() + f.drained_walls.size() != wall_ref_.size())
                       ? 1.0
                       : 0.0;
-  if (change == 0.0 && f.host_rebuilt) {
-    for (int i = 0; i < f.nall && change == 0.0; ++i) {
-      if (f.tag[i] != tag_[i]) change = 1.0;
-      for (int d = 0; d < 3; ++d)
-        if (f.periodic[d] && std::fabs(f.x[3 * i + d] - xref_[3 * i + d]) > 0.5 * f.period[d]) change = 1.0;
-    }
-  }
   c.max(&change, 1);
-  if (change == 0.0 && f.host_rebuilt) ++kept_;
   return change == 0.0;
 }
 

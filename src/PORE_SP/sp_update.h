@@ -185,7 +185,6 @@ class FrozenGeometry : public Geometry {
   bool usable(Update &u, const Frame &f, Comm &c);
   void invalidate() { valid_ = false; }
   double last_rel() const { return last_rel_; }
-  long kept() const { return kept_; }
 
  private:
   bool valid_ = false, need_refresh_ = false;
@@ -201,7 +200,6 @@ class FrozenGeometry : public Geometry {
   std::vector<FrozenImage> img_;
   std::vector<double> wall_ref_;
   double last_rel_ = 0.0;
-  long kept_ = 0;
   friend class Update;
   friend class FullGeometry;
 };
@@ -231,7 +229,6 @@ class Update {
   void diffusion_rate(const double *v, bool affine, double *out) const;
   double last_dt_limit() const { return dt_limit_; }
   long refreshes() const { return nrefresh_; }
-  long kept_rebuilds() const { return frozen_.kept(); }
   double last_rel() const { return frozen_.last_rel(); }
   double surface_scale() const;
   // Pore pressure on each wall of Frame::walls at the last update: the mean over the
