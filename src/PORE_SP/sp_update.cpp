@@ -231,7 +231,7 @@ void FullGeometry::force_terms(Update &u)
 void FrozenGeometry::capture(Update &u, const Frame &f)
 {
   const int nl = u.nlocal;
-  tag_.assign(f.tag, f.tag + f.nall);
+  nall_ref_ = f.nall;
   xref_ = u.xs;
   Dprev_.assign(nl, 0.0);
   aref_ = u.asurf;
@@ -247,17 +247,14 @@ void FrozenGeometry::capture(Update &u, const Frame &f)
 }
 
 // Usable while a reference is in place, no two neighbours moved tol h apart since
-// (need_refresh_), and every atom, owned or ghost, has the index it had at the
-// reference: indices change when atoms migrate, are sorted, inserted or deleted, or
-// when the ghosts come out in another order (checked at each host rebuild). An atom
-// wrapped across a periodic boundary keeps its index but jumps by a box length.
+// (need_refresh_), and the host has not rebuilt its lists. Indices change only at a
+// rebuild (atoms migrate, are sorted, inserted or deleted, ghosts come out in another
+// order, periodic images are remapped), and a rebuild migrates atoms on one number of
+// ranks and not on another: ending the reference at every rebuild (a global decision of
+// the host) keeps the refreshes, and so the fields, the same on any number of ranks.
 bool FrozenGeometry::usable(Update &u, const Frame &f, Comm &c)
 {
-  // Every host list rebuild ends the reference, also where no atom changed its slot: a
-  // rebuild migrates atoms on one number of ranks and not on another, and refreshing at
-  // the rebuilds alone (a global decision of the host) keeps the refreshes, and so the
-  // fields, the same on any number of ranks. (Slots and periodic remaps change only there.)
-  double change = (!valid_ || need_refresh_ || f.host_rebuilt || f.nall != static_cast<int>(tag_.size()) ||
+  double change = (!valid_ || need_refresh_ || f.host_rebuilt || f.nall != nall_ref_ ||
                    f.nlocal != static_cast<int>(Dprev_.size()) ||
                    f.walls.size() + f.drained_walls.size() != wall_ref_.size())
                       ? 1.0
@@ -572,12 +569,13 @@ Status Update::explicit_cycles(const Frame &f, double *const *rows, double dt, C
 Status Update::implicit_step(const Frame &f, double *const *rows, double dt, Comm &c)
 {
   Status st;
-  std::vector<double> w(nlocal);
+  std::vector<double> &w = cgw_, &d = cgd_;  // kept between updates: no allocation per update
+  w.resize(nlocal);
+  d.resize(nlocal);
   for (int i = 0; i < nlocal; ++i) w[i] = om[i] * ssd[i];
   lap_.resize(nlocal);
   diffusion_rate(u.data(), true, lap_.data());  // R(u_old); u is forwarded
   u0_.assign(u.begin(), u.end());
-  std::vector<double> d(nlocal);
   const CGResult r = backward_euler_cg(
       nlocal, nall, free_.data(), w.data(), diag.data(), dt, lap_.data(),
       [this](const double *v, double *out) { diffusion_rate(v, false, out); }, c, P_.cg_tol, P_.cg_maxiter, cg_,

@@ -188,7 +188,7 @@ class FrozenGeometry : public Geometry {
 
  private:
   bool valid_ = false, need_refresh_ = false;
-  std::vector<int> tag_;         // owned + ghost tags at the reference
+  int nall_ref_ = -1;            // owned + ghost count at the reference
   std::vector<double> xref_;     // positions at the reference
   std::vector<double> Ls_;       // strain correction (with images), 6 per owned
   std::vector<double> diagsum_;  // sum_j Omega_j c_ij per owned
@@ -312,6 +312,7 @@ class Update {
   double cg_defect_ = 0.0;
   CGWork cg_;
   std::vector<double> u0_;       // implicit step: u at the start of the interval
+  std::vector<double> cgw_, cgd_; // implicit step: the weights Omega S_s and the solved change
 
   void refresh(const Frame &f, double *const *rows, Comm &c);
   bool candidates_valid(const Frame &f, Comm &c) const;

@@ -50,6 +50,12 @@ struct TestPack {
   SerialComm comm;
 
   int n() const { return static_cast<int>(r.size()); }
+  double mean_diameter() const
+  {
+    double s = 0.0;
+    for (double ri : r) s += 2.0 * ri;
+    return s / r.size();
+  }
 
   // owned + ghosts of the periodic axes within cut of the box faces
   PoreSP::Frame frame(double cut, double skin = 0.0)

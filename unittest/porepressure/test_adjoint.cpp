@@ -20,17 +20,10 @@ using namespace PoreSPTest;
 
 namespace {
 
-double mean_diameter(const TestPack &p)
-{
-  double s = 0.0;
-  for (double r : p.r) s += 2.0 * r;
-  return s / p.r.size();
-}
-
 Params water(const TestPack &p, double hod, bool adjoint)
 {
   Params P;
-  P.h = hod * mean_diameter(p);
+  P.h = hod * p.mean_diameter();
   P.n0 = 0.15;
   P.Kf = 2.2e9;
   P.k0 = 1e-30;
@@ -102,7 +95,7 @@ TEST(Adjoint, VirtualWorkExact)
   const int per[3] = {1, 1, 0};
   for (int variant = 0; variant < 3; ++variant) {
     const TestPack base = random_pack(1200, 0.4e-3, 0.58, 17, variant == 2 ? per : nullptr);
-    const double d = mean_diameter(base);
+    const double d = base.mean_diameter();
     std::mt19937 rng(5 + variant);
     std::normal_distribution<double> N(0.0, 1.0);
     std::vector<double> pf(base.n()), dx(3 * base.n());

@@ -22,17 +22,10 @@ using namespace PoreSPTest;
 
 namespace {
 
-double mean_diameter(const TestPack &p)
-{
-  double s = 0.0;
-  for (double r : p.r) s += 2.0 * r;
-  return s / p.r.size();
-}
-
 Params water(const TestPack &p, bool implicit)
 {
   Params P;
-  P.h = 1.2 * mean_diameter(p);
+  P.h = 1.2 * p.mean_diameter();
   P.n0 = 0.39;
   P.k0 = 1e-15;
   P.mu = 1e-3;

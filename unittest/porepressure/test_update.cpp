@@ -41,17 +41,10 @@ TestPack dem_box_pack()
   return p;
 }
 
-double mean_diameter(const TestPack &p)
-{
-  double s = 0.0;
-  for (double r : p.r) s += 2.0 * r;
-  return s / p.r.size();
-}
-
 Params params(const TestPack &p, double hod)
 {
   Params P;
-  P.h = hod * mean_diameter(p);
+  P.h = hod * p.mean_diameter();
   P.n0 = 0.1;
   P.k0 = 1e-15;
   P.mu = 1e-3;
