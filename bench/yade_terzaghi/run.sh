@@ -22,6 +22,8 @@ set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 source "$HERE/../bench_env.sh"
 YADE=${YADE:-yade}
+# YADE is for this bench only, so scripts/install-deps.sh does not install it
+command -v "$YADE" >/dev/null || { echo "ERROR: $YADE not found: apt-get install yade (Debian 12: 2023.02a)"; exit 1; }
 OUT=$REPO/bench/out/yade_terzaghi
 EX=$REPO/examples/terzaghi
 KF=${PORESP_KF:-2e5}
