@@ -142,7 +142,7 @@ inline std::string parse_pair_settings(int narg, char **arg, PairSettings &s)
    contact: model hertz|linear (hertz), E [Pa], nu, kn [N/m], kt [N/m] (linear), e, mu,
             mu_r (0: no rolling resistance; unbonded contacts)
    bond:    bond parallel|brittle|none (parallel), lambda (1), kn_b [Pa/m] | Eb [Pa],
-            ks_b [Pa/m] | kratio, sigma_t [Pa], coh [Pa], phi [deg], damp_b (0),
+            ks_b [Pa/m] | kratio, sigma_t [Pa], coh [Pa], phi [deg], damp_b (0), mcf (1),
             strength none|normal|weibull (none), sigma_t_sd [Pa], coh_sd [Pa] (normal),
             weibull_m (weibull) */
 struct PairCoeff {
@@ -162,13 +162,14 @@ inline std::string parse_pair_coeff(int narg, char **arg, PairCoeff &c)
   int model = HERTZ, bmode = BOND_PARALLEL, dist = DIST_NONE;
   double E = UNSET, nu = UNSET, kn = UNSET, kt = UNSET, e = UNSET, mu = UNSET, mu_r = 0.0;
   double lambda = 1.0, knb = UNSET, Eb = UNSET, ksb = UNSET, kratio = UNSET, st = UNSET, coh = UNSET,
-         phi = UNSET, damp = 0.0, sd_t = UNSET, sd_c = UNSET, wm = UNSET;
+         phi = UNSET, damp = 0.0, mcf = 1.0, sd_t = UNSET, sd_c = UNSET, wm = UNSET;
   struct Num { const char *kw; double *dst; double lo; bool open_lo; };
   const Num nums[] = {{"E", &E, 0, true},        {"nu", &nu, -1, true},       {"kn", &kn, 0, true},
                       {"kt", &kt, 0, false},     {"e", &e, 0, true},          {"mu", &mu, 0, false},
                       {"lambda", &lambda, 0, true}, {"kn_b", &knb, 0, true},  {"Eb", &Eb, 0, true},
                       {"ks_b", &ksb, 0, true},   {"kratio", &kratio, 0, true}, {"sigma_t", &st, 0, true},
                       {"coh", &coh, 0, true},    {"phi", &phi, 0, false},     {"damp_b", &damp, 0, false},
+                      {"mcf", &mcf, 0, false},
                       {"mu_r", &mu_r, 0, false}, {"sigma_t_sd", &sd_t, 0, false}, {"coh_sd", &sd_c, 0, false},
                       {"weibull_m", &wm, 0, true}};
   for (int iarg = 2; iarg < narg; iarg += 2) {
@@ -250,6 +251,11 @@ inline std::string parse_pair_coeff(int narg, char **arg, PairCoeff &c)
   c.bond.ks = ksb > 0 ? ksb : -1.0;
   c.bond.kratio = kratio > 0 ? kratio : 0.0;
   c.bond.damp = damp;
+  if (mcf > 1.0) {
+    snprintf(msg, sizeof(msg), "Pair bond/gran: pair_coeff mcf must be in [0,1], got %g", mcf);
+    return msg;
+  }
+  c.bond.mcf = mcf;
   c.bond.sigma_t = c.bond.coh = c.bond.tanphi = 0.0;
   if (bmode != BOND_NONE) {
     if (knb == UNSET && Eb == UNSET) return "Pair bond/gran: a bonded pair_coeff needs 'kn_b' or 'Eb'";

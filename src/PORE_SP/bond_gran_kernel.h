@@ -389,6 +389,7 @@ struct BondParams {
   double coh;      // cohesion [Pa]
   double tanphi;   // tan of the bond friction angle
   double damp;     // bond dashpots as a fraction of critical damping of each of the four modes
+  double mcf = 1.0;  // moment contribution factor: share of |Mb|, |Mt| in the peak stresses (PFC's pb_mcf)
   // strength scatter (bond_strengths): sigma_t and coh are the means of the distribution
   int dist;        // StrengthDist
   double sd_t, sd_c;  // DIST_NORMAL: standard deviations of sigma_t and coh [Pa]
@@ -440,7 +441,7 @@ struct BondConst {
   double knI, ksJ;   // bending, twisting stiffness [N m]
   double cn, cs;     // normal, shear dashpots 2 damp sqrt(k A m*) [N s/m]
   double cb, ct;     // bending, twisting dashpots 2 damp sqrt(k I I*), 2 damp sqrt(k J I*) [N m s]
-  double invA, R_I;  // 1/A and R/I for the stresses of eq. 5 (R/J = R/I / 2)
+  double invA, R_I;  // 1/A and mcf R/I for the stresses of eq. 5 (mcf R/J = R_I / 2)
   double sigma_t, coh;  // this bond's strengths (the pair_coeff values, or drawn per bond)
 };
 
@@ -460,7 +461,7 @@ inline void bond_prepare(const BondParams &p, const BondGeom &g, double meff, do
   c.cb = 2.0 * p.damp * std::sqrt(c.knI * Ieff);
   c.ct = 2.0 * p.damp * std::sqrt(c.ksJ * Ieff);
   c.invA = 1.0 / g.A;
-  c.R_I = g.R / g.I;
+  c.R_I = p.mcf * (g.R / g.I);
   c.sigma_t = p.sigma_t;
   c.coh = p.coh;
 }
@@ -535,7 +536,7 @@ BG_INLINE void bond_step(const Kinematics &k, const PairRotation &R, const BondC
                             0.5 * Mb_sq / c.knI
                       : 0.0;
 
-  // PC04 eq. 5: sigma_max = -Fn/A + |Mb| R / I, tau_max = |Fs|/A + |Mt| R / J
+  // PC04 eq. 5: sigma_max = -Fn/A + mcf |Mb| R / I, tau_max = |Fs|/A + mcf |Mt| R / J
   const double sigma_bar = -fn_el * c.invA;  // mean normal stress, tension > 0
   out.strength_s = c.coh - sigma_bar * p.tanphi;
   if (!exact) {

@@ -178,6 +178,8 @@ bondgran_error(m_without_weibull "bond_tol 0.01" "${BASE_COEFF} strength normal 
 bondgran_error(weibull_m_zero "bond_tol 0.01" "${BASE_COEFF} strength weibull weibull_m 0" "pair_coeff weibull_m must be > 0, got '0'")
 bondgran_error(sd_negative "bond_tol 0.01" "${BASE_COEFF} strength normal sigma_t_sd -1" "pair_coeff sigma_t_sd must be >= 0, got '-1'")
 bondgran_error(damp_negative "bond_tol 0.01" "${BASE_COEFF} damp_b -0.1" "pair_coeff damp_b must be >= 0, got '-0.1'")
+bondgran_error(mcf_range "bond_tol 0.01" "${BASE_COEFF} mcf 1.5" "pair_coeff mcf must be in [0,1], got 1.5")
+bondgran_error(mcf_negative "bond_tol 0.01" "${BASE_COEFF} mcf -0.5" "pair_coeff mcf must be >= 0, got '-0.5'")
 bondgran_error(coeff_unknown "bond_tol 0.01" "${BASE_COEFF} stiff 3" "unknown pair_coeff keyword 'stiff'")
 bondgran_error(coeff_nan "bond_tol 0.01" "${BASE_COEFF} lambda big" "keyword 'lambda' needs a number, got 'big'")
 bondgran_error(phi_range "bond_tol 0.01" "model hertz E 1e9 nu 0.25 e 0.5 mu 0.5 bond parallel kn_b 5e12 ks_b 2e12 sigma_t 1e7 coh 2e7 phi 95" "degrees, got 95")

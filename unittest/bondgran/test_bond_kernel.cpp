@@ -268,3 +268,39 @@ TEST(StrengthScatter, DeterministicAndIndependent)
   EXPECT_LT(std::fabs(r), 5.0 / std::sqrt(N));
   EXPECT_GT(minv, 0.0);  // sd = mean: truncated normal, redrawn below zero
 }
+
+// The moment contribution factor scales the moments' share of the peak stresses (PC04
+// eq. 5): at rest with no stretch and no shear force, sigma = mcf |Mb| R/I and
+// tau = mcf |Mt| R/J exactly; the quick screen (exact = false) keeps the same decision.
+TEST(MomentContribution, ScalesPeakStresses)
+{
+  for (double mcf : {1.0, 0.5, 0.0}) {
+    Pair P;
+    P.p.sigma_t = 1e7;
+    P.p.coh = 3e7;
+    P.p.tanphi = 0.0;
+    P.p.mcf = mcf;
+    bond_prepare(P.p, P.ra, P.rb, P.ma, P.mb, P.c);
+    const double R = P.rb, I = 0.25 * PI * R * R * R * R, J = 2.0 * I;
+    // bending stress 1.5 sigma_t at mcf 1; twisting stress 0.5 coh; no shear force
+    P.s.Fs[0] = P.s.Fs[1] = P.s.Fs[2] = 0.0;
+    P.s.Mb[0] = 0.0; P.s.Mb[1] = 0.6 * 1.5e7 * I / R; P.s.Mb[2] = -0.8 * 1.5e7 * I / R;
+    P.s.Mt = 0.5 * 3e7 * J / R;
+    BondState s0 = P.s;
+    const double zero[3] = {0.0, 0.0, 0.0};
+    Kinematics k;
+    kinematics(P.xa0, P.xb0, zero, zero, zero, zero, P.ra, P.rb, k);
+    BondResult ex, quick;
+    bond_step(k, P.c, P.p, 1e-9, P.s, ex, true, true);
+    EXPECT_NEAR(ex.sigma, mcf * 1.5e7, 1e-9 * 1.5e7) << "mcf " << mcf;
+    EXPECT_NEAR(ex.tau, mcf * 1.5e7, 1e-9 * 1.5e7) << "mcf " << mcf;
+    EXPECT_NEAR(ex.B, mcf * 1.5, 1e-9) << "mcf " << mcf;
+    EXPECT_EQ(ex.mode, BROKEN_TENSION);
+    P.s = s0;
+    bond_step(k, P.c, P.p, 1e-9, P.s, quick, true, false);
+    EXPECT_EQ(quick.B >= 1.0, ex.B >= 1.0) << "mcf " << mcf;
+    if (mcf == 1.0) EXPECT_NEAR(quick.B, 1.5, 1e-9);
+    // the moments themselves act in full: mcf only enters the strength check
+    for (int q = 0; q < 3; ++q) EXPECT_NEAR(ex.M[q], s0.Mb[q] + s0.Mt * k.n[q], 1e-12 * std::fabs(s0.Mt));
+  }
+}
