@@ -31,11 +31,14 @@ Iteration (each relation is what the model gives, used as a Newton-like update):
   3. If the strength parameters changed after the last elastic run, the elastic rig is run again
      with the final set, so that every value written was measured with exactly the written
      parameters.
-What a bonded-sphere model reaches: UCS/BTS of about 5 on these random packings (measured,
-doc/validation_bond_gran.md, bench/rigs/RATIO.md), against 10-25 for rock; coh/sigma_t (up to the
-bound 20), lambda, contact friction, rolling resistance and the contact modulus kept it in 4-5, and
-only a wide bond range (btol 0.6) reached 6.3, with E50 halved. A target set with a higher ratio is
-therefore not reachable on both strengths; the tool says which one it missed.
+What a bonded-sphere model reaches: UCS/BTS of about 5 on these random packings with the PC04
+strength check (measured, doc/validation_bond_gran.md, bench/rigs/RATIO.md), against 10-25 for rock;
+coh/sigma_t (up to the bound 20), lambda, contact friction, rolling resistance and the contact
+modulus keep it in 4-6. Bonds that break by their force alone (--set mcf=0) let coh/sigma_t move it:
+up to 15 (21 with --set btol=0.3) at the deck defaults (kratio 2.5), but only 7-9 at the kratio of
+7-14 that the rocks' nu needs, and with a ductile UCS curve (E50 and nu50 far from the quasi-static
+E, nu); the shipped files keep mcf 1. A target set with a higher ratio is therefore not reachable on
+both strengths; the tool says which one it missed.
 --reuse resumes an interrupted calibration: a finished run folder of the work folder is used
 instead of a new run when it was made with the same deck, specimen and parameters (its run.json,
 or, for a folder of an earlier invocation without one, its log: every deck line echoed, the

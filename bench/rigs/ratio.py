@@ -19,7 +19,7 @@ out, md = sys.argv[1:3]
 notes = kept_notes(md, MARK)
 lines = ["# UCS/BTS of the bonded random packing (bench/rigs/ratio.sh)", "",
          "Standard random specimens (examples/specimen/standard.sh), deck defaults (Eb 20 GPa, kratio 2.5, "
-         "sigma_t 20 MPa, coh 40 MPa, phi 30 deg, lambda 1, btol 0.05, Hertz contacts E 50 GPa, mu 0.5), "
+         "sigma_t 20 MPa, coh 40 MPa, phi 30 deg, lambda 1, btol 0.05, Hertz contacts E 50 GPa, mu 0.5, mcf 1), "
          "one change at a time; default strain rate (2 /s), 1 rank.", "",
          "| variant | deck variables | UCS [MPa] | E50 [GPa] | BTS [MPa] | UCS/BTS |", "|---|---|---|---|---|---|"]
 for v in sys.argv[3:]:

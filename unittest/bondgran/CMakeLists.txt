@@ -1,9 +1,14 @@
 # pair_style bond/gran tests (issue 3). Two-particle closed forms first.
 set(PAIR_FILES case_axial.in case_shear.in case_bend.in case_twist.in case_tbreak.in
-               case_sbreak.in case_osc.in case_rigid.in case_decay.in)
+               case_sbreak.in case_osc.in case_rigid.in case_decay.in case_bbreak.in)
 foreach(c axial shear bend twist tbreak)
   poresp_deck_test(NAME bondgran_pair_${c} DECK pair.in NP 1 CHECK check_pair.py
                    VARS case=${c} FILES ${PAIR_FILES} CHECK_ARGS ${c} TIMEOUT 120)
+endforeach()
+# bending break with the moment contribution factor: at step 1000.3 / mcf, none at mcf 0
+foreach(m 1 0.5 0)
+  poresp_deck_test(NAME bondgran_pair_bbreak_mcf${m} DECK pair.in NP 1 CHECK check_pair.py
+                   VARS case=bbreak mcf=${m} FILES ${PAIR_FILES} CHECK_ARGS bbreak ${m} TIMEOUT 120)
 endforeach()
 poresp_deck_test(NAME bondgran_pair_sbreak DECK pair.in NP 1 CHECK check_pair.py
                  VARS case=sbreak FILES ${PAIR_FILES} CHECK_ARGS sbreak TIMEOUT 120)

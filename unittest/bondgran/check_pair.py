@@ -64,6 +64,21 @@ elif case == "tbreak":
     assert step == want
     th = io.thermo()
     assert th["nbond"][-1] == 0 and th["nten"][-1] == 1
+elif case == "bbreak":
+    # bending only: sigma = mcf |Mb| R / I = mcf kn R theta, theta = 2 w n dt (case_bbreak.in)
+    mcf = float(sys.argv[2])
+    ev = breaks()
+    th = io.thermo()
+    if mcf == 0.0:
+        print(f"mcf 0: {len(ev)} breaks, bending up to {4500 / 1000.3:.2f} x the strength")
+        assert not ev and th["nbond"][-1] == 1, "a bond broke by bending at mcf 0"
+    else:
+        want = math.ceil(1000.3 / mcf)
+        assert len(ev) == 1, ev
+        step = int(ev[0]["step"])
+        print(f"bending break at step {step} (mode {ev[0]['mode']}), closed form {want}")
+        assert ev[0]["mode"] == "tension" and step == want
+        close("sigma at the break", float(ev[0]["sigma"]), sigt, 2.0 / 1000.3 * mcf)
 elif case == "sbreak":
     pre = float(sys.argv[2]) if len(sys.argv) > 2 else 0.0
     strength = coh + knb * pre * math.tan(math.radians(phi))
