@@ -331,7 +331,9 @@ void FixSPPorePressure::setup(int vflag)
   PoreSPHostComm c(this);
   PoreSP::Frame f = frame();
   check(core_->prepare(f, store_, c));
-  scene_.start(*core_, f, c, update->ntimestep, wall_samples());
+  const std::string uw = scene_.start(P_, *core_, f, c, update->ntimestep, wall_samples(),
+                                      (update->laststep - update->ntimestep) * update->dt);
+  if (!uw.empty() && comm->me == 0) error->warning(FLERR, uw.c_str());
   push_wall_pressures();
   if (last_update_ < 0) last_update_ = update->ntimestep;
   ff_n_ = -1;

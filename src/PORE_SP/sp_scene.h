@@ -240,8 +240,11 @@ inline std::string run_time_lines(const Params &P, const Update &core, long nupd
 // Decks that run in chunks get a line whenever the time since the first run has doubled.
 class SceneLog {
  public:
-  // at each run's setup, after core.prepare (the core is new at each init)
-  void start(Update &core, const Frame &f, Comm &c, long step, const std::vector<WallSample> &w)
+  // at each run's setup, after core.prepare (the core is new at each init); t_planned: the
+  // run's length [s]. Returns a WARNING (once) for mode undrained over more than 0.1 t_d:
+  // said before the run, since grain-scale pressures can make it unstable before its end.
+  std::string start(const Params &P, Update &core, const Frame &f, Comm &c, long step,
+                    const std::vector<WallSample> &w, double t_planned = 0.0)
   {
     L_ = core.drainage_length(f, c, &sealed_);
     tdiff0_ = core.diffusion_seconds();
@@ -249,6 +252,18 @@ class SceneLog {
       step0_ = step;
       w0_ = w;
     }
+    if (P.mode != MODE_UNDRAINED || (warned_ & 8) || !(t_planned > 0.0)) return std::string();
+    Scene sc;
+    sc.L = L_;
+    sc.sealed = sealed_;
+    sc.t_run = t_planned;
+    const SceneReport r = scene_report(P, sc);
+    if (r.warning.find("mode undrained") == std::string::npos) return std::string();
+    warned_ |= 8 | 4;  // the run's end would say the same again
+    char msg[640];
+    snprintf(msg, sizeof(msg), "%s (planned run: %.3g s against t_d = %.3g s%s)", r.warning.c_str(), t_planned,
+             r.td, std::isfinite(P.Kd) ? "" : ", a lower bound without Kd: the run may be shorter in t_d");
+    return msg;
   }
   // after each run (collective): true with the line, and a warning to issue or "", when due
   bool finish(const Params &P, const Update &core, Comm &c, long step, double dt, const std::vector<WallSample> &w,
@@ -309,7 +324,7 @@ class SceneLog {
  private:
   double L_ = 0.0, tdiff0_ = 0.0, tdiff_all_ = 0.0, tfix_all_ = 0.0, shown_t_ = 0.0;
   bool sealed_ = false, late_warned_ = false;
-  int warned_ = 0;  // 1 undrained, 2 drained, 4 a limit mode misfits
+  int warned_ = 0;  // 1 undrained, 2 drained, 4 a limit mode misfits, 8 undrained at the start
   long step0_ = -1;
   std::vector<WallSample> w0_;
 };

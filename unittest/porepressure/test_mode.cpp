@@ -264,15 +264,45 @@ TEST(Mode, SceneLogDoublesAndWarnsOnce)
   SceneLog log;
   const std::vector<WallSample> w;
   std::string line, warn;
-  log.start(up, f, p.comm, 0, w);
+  log.start(P, up, f, p.comm, 0, w);
   ASSERT_TRUE(log.finish(P, up, p.comm, 100, 1e-8, w, 0.1, &line, &warn));
   EXPECT_NE(line.find("drainage length"), std::string::npos) << line;
   EXPECT_NE(warn.find("is undrained"), std::string::npos) << warn;
-  log.start(up, f, p.comm, 100, w);
+  log.start(P, up, f, p.comm, 100, w);
   EXPECT_FALSE(log.finish(P, up, p.comm, 150, 1e-8, w, 0.1, &line, &warn));  // 1.5x: no line
-  log.start(up, f, p.comm, 150, w);
+  log.start(P, up, f, p.comm, 150, w);
   ASSERT_TRUE(log.finish(P, up, p.comm, 200, 1e-8, w, 0.1, &line, &warn));  // 2x: a line
   EXPECT_TRUE(warn.empty()) << warn;                                         // warned already
+}
+
+// mode undrained over a planned run longer than 0.1 t_d: a WARNING at the start, once;
+// none for a short run or another mode.
+TEST(Mode, UndrainedWarnsAtTheStart)
+{
+  TestPack p = random_pack(400, 0.5e-3, 0.58, 25);
+  drain_bottom(p, 5e6);
+  Params P = water(p);
+  P.k0 = 1e-19;
+  P.Kd = 1e10;
+  Update up(P);
+  Frame f = p.frame(2.0 * P.h);
+  ASSERT_EQ(up.prepare(f, p.rows.data(), p.comm).code, Status::OK);
+  const std::vector<WallSample> w;
+  Scene sc;
+  bool sealed = false;
+  sc.L = up.drainage_length(f, p.comm, &sealed);
+  sc.sealed = sealed;
+  const double td = scene_report(P, sc).td;
+  ASSERT_TRUE(td > 0.0 && std::isfinite(td));
+  SceneLog coupled;
+  EXPECT_TRUE(coupled.start(P, up, f, p.comm, 0, w, td).empty());  // mode coupled: no advice here
+  P.mode = MODE_UNDRAINED;
+  SceneLog log;
+  EXPECT_TRUE(log.start(P, up, f, p.comm, 0, w, 0.05 * td).empty());
+  const std::string warn = log.start(P, up, f, p.comm, 0, w, 0.2 * td);
+  EXPECT_NE(warn.find("mode undrained, but the run lasts 0.2 t_d"), std::string::npos) << warn;
+  EXPECT_NE(warn.find("planned run"), std::string::npos) << warn;
+  EXPECT_TRUE(log.start(P, up, f, p.comm, 0, w, 0.2 * td).empty());  // once
 }
 
 // The kernel length at the first init (kernel_length): h_over_d x the mean diameter, or the
