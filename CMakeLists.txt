@@ -15,6 +15,11 @@ endif()
 # sweeps.sh), without -ffast-math on purpose: NaN checks in the fix must keep their
 # meaning and sums their order.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# The 4-wide sweeps' AVX2 instances (sp_vec4.h) are inlined into their twins, never
+# called: GCC's note that a 32-byte vector's calling convention depends on -mavx is moot.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-psabi)
+endif()
 
 # Sanitizer build of the package, the driver and the unit tests (bash scripts/test.sh
 # --sanitize builds it in build-asan): AddressSanitizer, UndefinedBehaviorSanitizer (every
@@ -44,7 +49,9 @@ file(GLOB PORESP_CORE_SOURCES CONFIGURE_DEPENDS ${PORESP_SRC_DIR}/sp_*.cpp)
 list(REMOVE_ITEM PORESP_SOURCES ${PORESP_CORE_SOURCES})
 add_library(poresp_core OBJECT ${PORESP_CORE_SOURCES})
 target_include_directories(poresp_core PUBLIC ${PORESP_SRC_DIR})
-target_compile_options(poresp_core PRIVATE -Wall -Wno-unused-parameter)
+# -fno-math-errno: sqrt need not set errno (nothing here reads it), so the kernel loops of
+# the pair sweeps vectorise square roots included; the same results (not -ffast-math)
+target_compile_options(poresp_core PRIVATE -Wall -Wno-unused-parameter -fno-math-errno)
 
 # Style registration by LIGGGHTS' own Make.sh rule: fix styles only from fix_*.h,
 # pair styles only from pair_*.h (a style line in any other file would work here and

@@ -77,15 +77,47 @@ struct Kernel {
   {
     const double q = r * inv_h;
     if (type == KERNEL_WENDLAND_C2) {
-      const double a = 1.0 - 0.5 * q;
-      const double a3 = a * a * a;
-      w = sigma * a3 * a * (2.0 * q + 1.0);
-      g = -5.0 * sigma * a3 * inv_h * inv_h;
+      wendland_g(r, w, g);
       return;
     }
     w = W(r);
     if (q < 1.0) { g = sigma * (-3.0 + 2.25 * q) * inv_h * inv_h; return; }
     g = (r > 0.0) ? dWdr(r) / r : 0.0;
+  }
+
+  // eval_g's Wendland branch, on its own so that batch loops can call it branch-free
+  static void wendland_g(double r, double sigma, double inv_h, double &w, double &g)
+  {
+    const double q = r * inv_h;
+    const double a = 1.0 - 0.5 * q;
+    const double a3 = a * a * a;
+    w = sigma * a3 * a * (2.0 * q + 1.0);
+    g = -5.0 * sigma * a3 * inv_h * inv_h;
+  }
+  void wendland_g(double r, double &w, double &g) const { wendland_g(r, sigma, inv_h, w, g); }
+
+  // eval_g over pairs, r2[t] < support^2: r, W and g per pair. The kernel's type is
+  // tested once, not per pair, and its constants are copied, so that the Wendland loop
+  // vectorises (its square roots too, where the build lets sqrt skip errno: the stores
+  // might otherwise alias the kernel's members); the same values as eval_g.
+  void eval_g_row(int n, const double *r2, double *r, double *w, double *g) const
+  {
+    if (type == KERNEL_WENDLAND_C2) {
+      const double sg = sigma, ih = inv_h;
+      for (int t = 0; t < n; ++t) {
+        const double rt = std::sqrt(r2[t]);
+        double wt, gt;
+        wendland_g(rt, sg, ih, wt, gt);
+        r[t] = rt;
+        w[t] = wt;
+        g[t] = gt;
+      }
+      return;
+    }
+    for (int t = 0; t < n; ++t) {
+      r[t] = std::sqrt(r2[t]);
+      eval_g(r[t], w[t], g[t]);
+    }
   }
 
   // d/dr (W'(r)/r), for r in (0, 2h) (the frozen geometry's first-order update of the

@@ -99,7 +99,7 @@ struct CellGrid {
 // contribute exactly zero to every sum, so dropping them changes no result; the
 // compact list spares every later sweep their ~15 % of the list.
 struct HalfPairList {
-  int nlocal = 0;
+  int nlocal = 0, nall = 0;     // owned, owned + ghost particles at the build
   std::vector<int> cfirst, cj;  // candidates of owned i: cj[cfirst[i] .. cfirst[i+1]), all > i
   std::vector<int> first, j;    // pairs inside the support (refreshed by half_geometry)
   std::vector<int> mid;         // [first[i], mid[i]) owned j (scatter), [mid[i], first[i+1]) ghosts
@@ -107,6 +107,7 @@ struct HalfPairList {
   std::vector<double> g;        // W'(r)/r, grad_i W_ij = g (x_i - x_j)
   std::vector<double> w;        // W(r) (Shepard sums)
   std::vector<double> c;        // Laplacian weight lap_ij, then kappa_ij lap_ij (symmetric)
+  std::vector<double> x4, u4;   // sweep scratch (sp_sweeps.h: pad4), kept between updates
 
   size_t size() const { return j.size(); }
   size_t candidates() const { return cj.size(); }
@@ -116,6 +117,7 @@ struct HalfPairList {
   void build(int n_local, int n_all, const double *xs, const int *active, double cut)
   {
     nlocal = n_local;
+    nall = n_all;
     cfirst.assign(n_local + 1, 0);
     cj.clear();
     first.assign(n_local + 1, 0);

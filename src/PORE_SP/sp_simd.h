@@ -52,15 +52,29 @@ inline bool simd_available() { return false; }
     return name(std::forward<A>(a)...);                                                        \
   }
 
+// the sweeps on 4-wide sums (sp_vec4.h): one AVX2 register per four in the twin
+#if PORESP_HAVE_SIMD
+#define PORESP_SIMD_TWIN_V4(name)                                                              \
+  template <class... A>                                                                        \
+  PORESP_SIMD_TARGET auto name##_avx2(A &&... a)->decltype(name<V4>(std::forward<A>(a)...))    \
+  {                                                                                            \
+    return name<V4>(std::forward<A>(a)...);                                                    \
+  }
+#else
+#define PORESP_SIMD_TWIN_V4(name) PORESP_SIMD_TWIN(name)
+#endif
+
 PORESP_SIMD_TWIN(half_geometry)
-PORESP_SIMD_TWIN(half_divergence_diag)
+PORESP_SIMD_TWIN_V4(half_divergence_diag)
 PORESP_SIMD_TWIN(half_apply)
-PORESP_SIMD_TWIN(half_force_terms)
+PORESP_SIMD_TWIN_V4(half_force_terms)
+PORESP_SIMD_TWIN_V4(half_gradient)
 PORESP_SIMD_TWIN(frozen_pair_data)
 PORESP_SIMD_TWIN(frozen_strain_surface)
 PORESP_SIMD_TWIN(frozen_interior_force)
 
 #undef PORESP_SIMD_TWIN
+#undef PORESP_SIMD_TWIN_V4
 #undef PORESP_SIMD_TARGET
 
 }  // namespace PoreSP

@@ -18,6 +18,7 @@
 #include "sp_kernel.h"
 #include "sp_pairlist.h"
 #include "sp_poro.h"
+#include "sp_vec4.h"
 
 namespace PoreSP {
 
@@ -192,8 +193,28 @@ inline double image_rate(const ImageTerm &t, const P &p)
   return t.c * (2.0 * t.pw - p[t.j] - p[t.i]);
 }
 
-// Sums per owned particle of the strain sweep (half_div_sweep)
-const int NDIV = 17;
+// Sums per owned particle of the strain sweep (half_div_sweep): five groups of four, so
+// that its pair loop adds whole 4-wide vectors (sp_vec4.h) to both ends of a pair:
+// M (upper triangle, stored negated terms) with the diffusion diagonal and the Shepard
+// sum sum_j Omega_j W_ij (without the self term) in the groups' spare lanes, then the
+// rows of B, each with a component of sum_j Omega_j grad_i W_ij in its fourth lane (the
+// surface vector, a geometry sum: here rather than in a sweep of its own).
+enum AccSlot {
+  A_M00 = 0, A_M01, A_M02, A_DIAG, A_M11, A_M12, A_M22, A_SHEP,
+  A_B0 = 8, A_AX = 11, A_B1 = 12, A_AY = 15, A_B2 = 16, A_AZ = 19
+};
+const int NDIV = 20;
+
+inline void acc_moment(const double *a, double M[3][3])
+{
+  M[0][0] = a[A_M00]; M[0][1] = M[1][0] = a[A_M01]; M[0][2] = M[2][0] = a[A_M02];
+  M[1][1] = a[A_M11]; M[1][2] = M[2][1] = a[A_M12]; M[2][2] = a[A_M22];
+}
+inline void acc_strain(const double *a, double B[3][3])
+{
+  for (int p = 0; p < 3; ++p)
+    for (int q = 0; q < 3; ++q) B[p][q] = a[A_B0 + 4 * p + q];
+}
 
 // The pairs that can have a mirror image across the plane coordinate pos along axis
 // within R: for each owned i within R of the plane, f(i, i) (its own image), then for
@@ -228,6 +249,16 @@ inline void zero_rows(double *acc, int width, int &zeroed, int upto)
     for (int q = 0; q < width; ++q) acc[static_cast<size_t>(width) * zeroed + q] = 0.0;
   }
 }
+// the same for a width known at compile time: a row is a few stores, not a memset call
+template <int W>
+inline void zero_rows(double *acc, int &zeroed, int upto)
+{
+  for (; zeroed < upto;) {
+    ++zeroed;
+    double *r = acc + static_cast<size_t>(W) * zeroed;
+    for (int q = 0; q < W; ++q) r[q] = 0.0;
+  }
+}
 
 // Geometry + solid fraction in one sweep over the candidates: keeps the pairs inside
 // the support (compacted into L.j/g/w/c; skin-shell pairs add exactly zero to every
@@ -253,8 +284,8 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
   // first, then ghosts); pass 3: kernel terms of the kept pairs; pass 4: the sums.
   int maxrow = 0;
   for (int i = 0; i < nl; ++i) maxrow = std::max(maxrow, L.cfirst[i + 1] - L.cfirst[i]);
-  std::vector<double> rr(maxrow), wv(maxrow), rv(maxrow);
-  double *r2s = rr.data(), *wk = wv.data(), *rk = rv.data();
+  std::vector<double> rr(maxrow), rv(maxrow), gv(maxrow);
+  double *r2s = rr.data(), *rk = rv.data(), *gk = gv.data();
   const int *cj = L.cj.data();
   int n = 0;
   for (int i = 0; i < nl; ++i) {
@@ -280,21 +311,19 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
       gg[n] = r2s[m - b];
       n += (r2s[m - b] < cut2) ? 1 : 0;
     }
-    // pass 3 (gg holds r^2 until here); every kept pair has r < 2h
-    for (int t = n0; t < n; ++t) {
-      const double r2 = gg[t], r = std::sqrt(r2);
-      double w, g;
-      kern.eval_g(r, w, g);
-      wk[t - n0] = w;
-      ws[t] = w;
-      rk[t - n0] = r;
-      gg[t] = g;
-      cc[t] = cscale * laplacian_weight(g, r2, eta2);
+    // pass 3 (gg holds r^2 until here); every kept pair has r < 2h. Kernel terms in one
+    // loop, then the Laplacian weights, whose division is the sweep's slowest operation:
+    // without a branch in either loop both vectorise (4 divisions at a time with AVX2)
+    const int nk = n - n0;
+    kern.eval_g_row(nk, gg + n0, rk, ws + n0, gk);
+    for (int t = 0; t < nk; ++t) {
+      cc[n0 + t] = cscale * laplacian_weight(gk[t], gg[n0 + t], eta2);
+      gg[n0 + t] = gk[t];
     }
     if (ww)
-      for (int t = n0; t < n; ++t) {
-        const double r = rk[t - n0];  // (frozen geometry only)
-        ww[t] = (r > 0.0) ? kern.dgdr(r) / r : 0.0;
+      for (int t = 0; t < nk; ++t) {
+        const double r = rk[t];  // (frozen geometry only)
+        ww[n0 + t] = (r > 0.0) ? kern.dgdr(r) / r : 0.0;
       }
     // pass 4: S, owned neighbours at both ends
     int top = i;
@@ -302,12 +331,12 @@ inline void half_geometry(HalfPairList &L, const double *xs, const Kernel &kern,
     const int mm = L.mid[i];
     for (int t = n0; t < mm; ++t) {
       const int k = jj[t];
-      const double w = wk[t - n0];
+      const double w = ws[t];
       si += vol[k] * w;
       S[k] += vi * w;
       top = std::max(top, k);
     }
-    for (int t = mm; t < n; ++t) si += vol[jj[t]] * wk[t - n0];
+    for (int t = mm; t < n; ++t) si += vol[jj[t]] * ws[t];
     L.jmax[i] = top;
     S[i] += si;
   }
@@ -342,7 +371,7 @@ struct ImageVec {
 };
 
 // Mirror-image term of source particle j for receiving particle i across plane pl
-// (see Plane and corrected_divergence), added to acc = {M (6, upper), B (9, row-major)};
+// (see Plane and corrected_divergence), added to acc (M and B, AccSlot);
 // false when the image lies outside i's support. The image vector in r, av.
 inline bool mirror_term(const double *xi, const double *ui, const double *xj, const double *uj,
                         double omj, const Plane &pl, const Kernel &kern, int dim, double *acc, double r[3],
@@ -350,27 +379,44 @@ inline bool mirror_term(const double *xi, const double *ui, const double *xj, co
 {
   if (!image_vector(xi, xj, omj, pl, kern, dim, r, av)) return false;
   const double r0 = r[0], r1 = r[1], r2 = r[2], a0 = av[0], a1 = av[1], a2 = av[2];
-  acc[0] -= a0 * r0; acc[1] -= a0 * r1; acc[2] -= a0 * r2;
-  acc[3] -= a1 * r1; acc[4] -= a1 * r2; acc[5] -= a2 * r2;
+  acc[A_M00] -= a0 * r0; acc[A_M01] -= a0 * r1; acc[A_M02] -= a0 * r2;
+  acc[A_M11] -= a1 * r1; acc[A_M12] -= a1 * r2; acc[A_M22] -= a2 * r2;
   double um[3] = {uj[0], uj[1], (dim == 3) ? uj[2] : 0.0};
   um[pl.axis] = pl.du + pl.mirror * (pl.du - um[pl.axis]);
   const double d0 = um[0] - ui[0], d1 = um[1] - ui[1], d2 = um[2] - ((dim == 3) ? ui[2] : 0.0);
-  acc[6] += d0 * a0; acc[7] += d0 * a1; acc[8] += d0 * a2;
-  acc[9] += d1 * a0; acc[10] += d1 * a1; acc[11] += d1 * a2;
-  acc[12] += d2 * a0; acc[13] += d2 * a1; acc[14] += d2 * a2;
+  acc[A_B0] += d0 * a0; acc[A_B0 + 1] += d0 * a1; acc[A_B0 + 2] += d0 * a2;
+  acc[A_B1] += d1 * a0; acc[A_B1 + 1] += d1 * a1; acc[A_B1 + 2] += d1 * a2;
+  acc[A_B2] += d2 * a0; acc[A_B2 + 1] += d2 * a1; acc[A_B2 + 2] += d2 * a2;
   return true;
 }
 
-// Pair loop of half_divergence_diag. Per atom NDIV = 17 sums: M (6, upper, stored
-// negated terms), B (9, row-major), the diffusion diagonal (slot 15) and the Shepard
-// sum sum_j Omega_j W_ij (slot 16, without the self term). The pair term T is
-// the same for both ends (r_ki = -r, grad_k W = -v, u_i - u_k = -d: the products do
-// not change sign; c_ij is symmetric), only its weight differs (Omega_k for i,
-// Omega_i for k), so both ends add w * T[0..16]. The dimension and the kappa branch are template arguments so
-// that the hottest loop of the fix carries no tests. acc rows are zeroed just ahead of
-// their first use (rows > i are only touched by the owned j of the sorted lists).
-template <bool D3, bool KAPPA>
-inline void half_div_sweep(HalfPairList &L, const double *xs, const double *om, const double *u,
+// x and u of the list's owned + ghost particles padded to four doubles (zero beyond dim)
+// in L's scratch, for the 4-wide loads of half_div_sweep
+inline void pad4(HalfPairList &L, const double *xs, const double *u, int dim)
+{
+  const size_t n = static_cast<size_t>(L.nall);
+  L.x4.resize(4 * n);
+  L.u4.resize(4 * n);
+  for (size_t k = 0; k < n; ++k)
+    for (int d = 0; d < 4; ++d) {
+      L.x4[4 * k + d] = (d < dim) ? xs[3 * k + d] : 0.0;
+      L.u4[4 * k + d] = (d < dim) ? u[3 * k + d] : 0.0;
+    }
+}
+
+// Pair loop of half_divergence_diag, into the NDIV sums per atom of AccSlot. The pair
+// term T of M, B, c and W is the same for both ends (r_ki = -r, grad_k W = -v, u_i - u_k
+// = -d: the products do not change sign; c_ij is symmetric), only its weight differs
+// (Omega_k for i, Omega_i for k); the surface sum's term v changes sign (wk below). T is
+// built as five 4-wide vectors and added as such: each sum sees the same operations in
+// the same order as a scalar loop, and a pair adds 10 vectors instead of 34 scalars
+// packed by the compiler (measured 1.6x faster with AVX2). x4 and u4 are x and u padded
+// to four per particle (one load each). The dimension and the kappa branch are template
+// arguments so that the hottest loop of the fix carries no tests. acc rows are zeroed
+// just ahead of their first use (rows > i are only touched by the owned j of the sorted
+// lists); row i's sums stay in registers over its pairs (rows k > i never alias it).
+template <class V, bool D3, bool KAPPA>
+inline void half_div_sweep(HalfPairList &L, const double *x4, const double *om, const double *u4,
                            const double *kappa, double *acc)
 {
   const int nl = L.nlocal;
@@ -380,42 +426,53 @@ inline void half_div_sweep(HalfPairList &L, const double *xs, const double *om, 
   int zeroed = -1;  // acc rows 0..zeroed are initialised
   for (int i = 0; i < nl; ++i) {
     const int f = L.first[i], mm = L.mid[i], e = L.first[i + 1];
-    zero_rows(acc, NDIV, zeroed, L.jmax[i]);
-    const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
+    zero_rows<NDIV>(acc, zeroed, L.jmax[i]);
+    const V xi = load4<V>(x4 + 4 * static_cast<size_t>(i)), ui = load4<V>(u4 + 4 * static_cast<size_t>(i));
     const double omi = om[i];
+    const V wk = make4<V>(omi, omi, omi, -omi);  // k's weights: the surface lane turns
     const double ki = KAPPA ? kappa[i] : 0.0;
-    const double ui0 = u[3 * i], ui1 = u[3 * i + 1], ui2 = D3 ? u[3 * i + 2] : 0.0;
-    // i's sums are added in place (its row is hot in L1); the 16 adjacent updates of
-    // a row are written out so that the compiler packs them two by two
-    double *ai = acc + NDIV * static_cast<size_t>(i);
-    for (int m = f; m < e; ++m) {
-      const int k = jj[m];
-      const double g = gg[m];
-      const double r0 = xi - xs[3 * k], r1 = yi - xs[3 * k + 1], r2 = D3 ? zi - xs[3 * k + 2] : 0.0;
-      const double v0 = g * r0, v1 = g * r1, v2 = g * r2;
-      const double d0 = u[3 * k] - ui0, d1 = u[3 * k + 1] - ui1, d2 = D3 ? u[3 * k + 2] - ui2 : 0.0;
+    // T of pair m with neighbour k (r = x_i - x_k, v = g r, d = u_k - u_i)
+    auto term = [&](int m, int k, V *T) {
+      const V r = xi - load4<V>(x4 + 4 * static_cast<size_t>(k)), v = gg[m] * r;
+      const V d = load4<V>(u4 + 4 * static_cast<size_t>(k)) - ui;
       double c = cc[m];
       if (KAPPA) { c *= harmonic(ki, kappa[k]); cc[m] = c; }
-      const double t0 = -(v0 * r0), t1 = -(v0 * r1), t2 = -(v0 * r2), t3 = -(v1 * r1), t4 = -(v1 * r2),
-                   t5 = -(v2 * r2), t6 = d0 * v0, t7 = d0 * v1, t8 = d0 * v2, t9 = d1 * v0, t10 = d1 * v1,
-                   t11 = d1 * v2, t12 = d2 * v0, t13 = d2 * v1, t14 = d2 * v2, t15 = c, t16 = ws[m];
+      // (-(v0 r0), -(v0 r1), -(v0 r2), c) and (-(v1 r1), -(v1 r2), -(v2 r2), W), by lanes
+      T[0] = with_lane3(-(v[0] * r), c);
+      T[1] = with_lane3(-(perm4<1, 1, 2, 3>(v) * perm4<1, 2, 2, 3>(r)), ws[m]);
+      T[2] = with_lane3(d[0] * v, v[0]);
+      T[3] = with_lane3(d[1] * v, v[1]);
+      T[4] = with_lane3(d[2] * v, v[2]);
+    };
+    double *ai = acc + NDIV * static_cast<size_t>(i);
+    V s[5];
+    for (int q = 0; q < 5; ++q) s[q] = load4<V>(ai + 4 * q);
+    int m = f;
+    for (; m < mm; ++m) {  // owned k: both ends
+      const int k = jj[m];
+      V T[5];
+      term(m, k, T);
       const double w = om[k];
-      ai[0] += w * t0; ai[1] += w * t1; ai[2] += w * t2; ai[3] += w * t3;
-      ai[4] += w * t4; ai[5] += w * t5; ai[6] += w * t6; ai[7] += w * t7;
-      ai[8] += w * t8; ai[9] += w * t9; ai[10] += w * t10; ai[11] += w * t11;
-      ai[12] += w * t12; ai[13] += w * t13; ai[14] += w * t14; ai[15] += w * t15;
-      ai[16] += w * t16;
-      if (m < mm) {
-        double *ak = acc + NDIV * static_cast<size_t>(k);
-        ak[0] += omi * t0; ak[1] += omi * t1; ak[2] += omi * t2; ak[3] += omi * t3;
-        ak[4] += omi * t4; ak[5] += omi * t5; ak[6] += omi * t6; ak[7] += omi * t7;
-        ak[8] += omi * t8; ak[9] += omi * t9; ak[10] += omi * t10; ak[11] += omi * t11;
-        ak[12] += omi * t12; ak[13] += omi * t13; ak[14] += omi * t14; ak[15] += omi * t15;
-        ak[16] += omi * t16;
+      double *ak = acc + NDIV * static_cast<size_t>(k);
+      for (int q = 0; q < 2; ++q) {
+        s[q] += w * T[q];
+        store4(ak + 4 * q, load4<V>(ak + 4 * q) + omi * T[q]);
+      }
+      for (int q = 2; q < 5; ++q) {
+        s[q] += w * T[q];
+        store4(ak + 4 * q, load4<V>(ak + 4 * q) + wk * T[q]);
       }
     }
+    for (; m < e; ++m) {  // ghost k: i only
+      const int k = jj[m];
+      V T[5];
+      term(m, k, T);
+      const double w = om[k];
+      for (int q = 0; q < 5; ++q) s[q] += w * T[q];
+    }
+    for (int q = 0; q < 5; ++q) store4(ai + 4 * q, s[q]);
   }
-  zero_rows(acc, NDIV, zeroed, nl - 1);
+  zero_rows<NDIV>(acc, zeroed, nl - 1);
 }
 
 // What the strain sweep leaves per owned particle (every pointer nlocal rows):
@@ -428,6 +485,7 @@ struct DivOut {
   double *mtr;      // tr M / dim of the pairs alone (the Laplacian's scale), 1
   double *Ls;       // L with the wall images (strain), 6 (upper); nullptr: not kept
   double *diagsum;  // sum_j Omega_j c_ij (before / Ss); nullptr: not kept
+  double *asurf;    // surface vector a = -2 Omega_i sum_j Omega_j grad_i W_ij, 3; nullptr: not kept
 };
 
 // One sweep for the strain measure, the diffusion operator and the force correction
@@ -442,6 +500,22 @@ struct DivOut {
 //    of the moment matrix with the wall images: the images complete the kernel at a
 //    wall given to the fix, which carries the fluid's push itself, so only free
 //    surfaces are detected as such.
+// Row i of the strain: div = tr(B L) from the sums a and L (6, upper), and L kept in out.Ls.
+// L = M^-1 of a symmetric M is symmetric to the last bit (the cofactors are the same
+// products), so 6 entries keep it.
+inline void strain_row(const double *a, const double *Lsym, int dim, const DivOut &out, int i)
+{
+  double B[3][3], Lc[3][3];
+  acc_strain(a, B);
+  load_sym(Lsym, Lc);
+  double d = 0.0;
+  for (int p = 0; p < dim; ++p)
+    for (int q = 0; q < dim; ++q) d += B[p][q] * Lc[q][p];
+  out.div[i] = d;
+  if (out.Ls) store_sym(Lc, out.Ls + 6 * static_cast<size_t>(i));
+}
+
+template <class V = V2x2>
 inline void half_divergence_diag(HalfPairList &L, const double *xs, const double *om, const double *u,
                                  int dim, const Plane *planes, int nplanes, const Kernel &kern,
                                  const double *kappa, const double *Ss, double *acc, const DivOut &out,
@@ -449,28 +523,39 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
                                  std::vector<ImageVec> *images = nullptr)
 {
   const int nl = L.nlocal;
+  pad4(L, xs, u, dim);
+  const double *x4 = L.x4.data(), *u4 = L.u4.data();
   if (dim == 3) {
-    if (kappa) half_div_sweep<true, true>(L, xs, om, u, kappa, acc);
-    else half_div_sweep<true, false>(L, xs, om, u, kappa, acc);
+    if (kappa) half_div_sweep<V, true, true>(L, x4, om, u4, kappa, acc);
+    else half_div_sweep<V, true, false>(L, x4, om, u4, kappa, acc);
   } else {
-    if (kappa) half_div_sweep<false, true>(L, xs, om, u, kappa, acc);
-    else half_div_sweep<false, false>(L, xs, om, u, kappa, acc);
+    if (kappa) half_div_sweep<V, false, true>(L, x4, om, u4, kappa, acc);
+    else half_div_sweep<V, false, false>(L, x4, om, u4, kappa, acc);
   }
   const double W0 = kern.W(0.0);
   for (int i = 0; i < nl; ++i) {
     const double *a = acc + NDIV * static_cast<size_t>(i);
-    // a[0..5]: upper triangle of M = -sum Omega g r (x) r (T held the negated terms)
-    const double M[3][3] = {{a[0], a[1], a[2]}, {a[1], a[3], a[4]}, {a[2], a[4], a[5]}};
+    // M = -sum Omega g r (x) r (T held the negated terms)
+    double M[3][3];
+    acc_moment(a, M);
     double Lc[3][3];
     const double lm = min_eigenvalue(M, dim, lam_exact);
     invert_moment(M, dim, lm, Lc);
     if (nplanes == 0) out.lam[i] = lm;  // the same M in the second pass
     store_sym(Lc, out.Lf + 6 * static_cast<size_t>(i));
-    out.shep[i] = a[16] + om[i] * W0;
-    out.mtr[i] = (a[0] + a[3] + (dim == 3 ? a[5] : 0.0)) / dim;
-    out.diag[i] = a[15] / Ss[i];
-    if (out.diagsum) out.diagsum[i] = a[15];
+    out.shep[i] = a[A_SHEP] + om[i] * W0;
+    out.mtr[i] = (a[A_M00] + a[A_M11] + (dim == 3 ? a[A_M22] : 0.0)) / dim;
+    out.diag[i] = a[A_DIAG] / Ss[i];
+    if (out.diagsum) out.diagsum[i] = a[A_DIAG];
+    if (out.asurf) {
+      const double fa = -2.0 * om[i];
+      out.asurf[3 * i] = a[A_AX] * fa;
+      out.asurf[3 * i + 1] = a[A_AY] * fa;
+      out.asurf[3 * i + 2] = a[A_AZ] * fa;
+    }
+    if (nplanes == 0) strain_row(a, out.Lf + 6 * static_cast<size_t>(i), dim, out, i);  // no second pass
   }
+  if (nplanes == 0) return;
   // wall images (see Plane): the particle's own image, then those of its candidate
   // neighbours (the list at cut + skin)
   for (int p = 0; p < nplanes; ++p) {
@@ -484,22 +569,12 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
   }
   for (int i = 0; i < nl; ++i) {
     const double *a = acc + NDIV * static_cast<size_t>(i);
-    const double M[3][3] = {{a[0], a[1], a[2]}, {a[1], a[3], a[4]}, {a[2], a[4], a[5]}};
-    const double B[3][3] = {{a[6], a[7], a[8]}, {a[9], a[10], a[11]}, {a[12], a[13], a[14]}};
-    double Lc[3][3];
-    if (nplanes > 0) {
-      out.lam[i] = min_eigenvalue(M, dim, lam_exact);
-      invert_moment(M, dim, out.lam[i], Lc);
-    } else {
-      load_sym(out.Lf + 6 * static_cast<size_t>(i), Lc);
-    }
-    double d = 0.0;
-    for (int p = 0; p < dim; ++p)
-      for (int q = 0; q < dim; ++q) d += B[p][q] * Lc[q][p];
-    out.div[i] = d;
-    // L = M^-1 of a symmetric M is symmetric to the last bit (the cofactors are the
-    // same products), so 6 entries keep it
-    if (out.Ls) store_sym(Lc, out.Ls + 6 * static_cast<size_t>(i));
+    double M[3][3], Lc[3][3], Ls[6];
+    acc_moment(a, M);
+    out.lam[i] = min_eigenvalue(M, dim, lam_exact);
+    invert_moment(M, dim, out.lam[i], Lc);
+    store_sym(Lc, Ls);
+    strain_row(a, Ls, dim, out, i);
   }
 }
 
@@ -614,44 +689,72 @@ inline void half_wall_moments(const HalfPairList &L, const double *xs, const dou
   }
 }
 
-// force_terms for all owned particles, into ga[6 i ..] = {G (3), a (3)}:
+// force_terms for all owned particles, into ga[NFT i ..]: G at FT_G and a at FT_A (3 each),
 // G = sum_j Omega_j (p_j - p_i) grad_i W_ij and a = -2 Omega_i sum_j Omega_j grad_i W_ij.
-// For j, grad_j W = -v and p_i - p_j = -dp: the same G term, the opposite a term.
-inline void half_force_terms(const HalfPairList &L, const double *xs, const double *om, const double *p,
+// For j, grad_j W = -v and p_i - p_j = -dp: the same G term, the opposite a term. One
+// 4-wide vector (V4, as in half_div_sweep; fourth lanes zero) per sum, pair and end.
+// half_gradient: G alone, 4 per owned (an update has a from the strain sweep already).
+const int NFT = 8;
+enum { FT_G = 0, FT_A = 4 };
+template <class V, bool SURF>
+inline void half_force_sweep(const HalfPairList &L, const double *xs, const double *om, const double *p,
                              double *ga)
 {
   const int nl = L.nlocal;
+  constexpr int W = SURF ? NFT : 4;
   const int *jj = L.j.data();
   const double *gg = L.g.data();
   int zeroed = -1;  // rows 0..zeroed initialised (as in half_div_sweep)
   for (int i = 0; i < nl; ++i) {
-    zero_rows(ga, 6, zeroed, L.jmax[i]);
-    const double xi = xs[3 * i], yi = xs[3 * i + 1], zi = xs[3 * i + 2];
+    zero_rows<W>(ga, zeroed, L.jmax[i]);
+    const V xi = make4<V>(xs[3 * i], xs[3 * i + 1], xs[3 * i + 2], 0.0);
     const double pi = p[i], omi = om[i];
-    double *gi = ga + 6 * static_cast<size_t>(i);
+    double *gi = ga + W * static_cast<size_t>(i);
+    V sg = load4<V>(gi + FT_G), sa = SURF ? load4<V>(gi + FT_A) : sg;  // in registers over the row
     const int mm = L.mid[i], e = L.first[i + 1];
-    for (int m = L.first[i]; m < e; ++m) {
+    int m = L.first[i];
+    for (; m < mm; ++m) {  // owned k: both ends
       const int k = jj[m];
-      const double g = gg[m];
-      const double v0 = g * (xi - xs[3 * k]), v1 = g * (yi - xs[3 * k + 1]), v2 = g * (zi - xs[3 * k + 2]);
-      const double dp = p[k] - pi;
-      const double t0 = v0 * dp, t1 = v1 * dp, t2 = v2 * dp;
+      const V v = gg[m] * (xi - make4<V>(xs[3 * k], xs[3 * k + 1], xs[3 * k + 2], 0.0)), t = v * (p[k] - pi);
       const double w = om[k];
-      gi[0] += w * t0; gi[1] += w * t1; gi[2] += w * t2;
-      gi[3] += w * v0; gi[4] += w * v1; gi[5] += w * v2;
-      if (m < mm) {
-        double *gk = ga + 6 * static_cast<size_t>(k);
-        gk[0] += omi * t0; gk[1] += omi * t1; gk[2] += omi * t2;
-        gk[3] -= omi * v0; gk[4] -= omi * v1; gk[5] -= omi * v2;
+      double *gk = ga + W * static_cast<size_t>(k);
+      sg += w * t;
+      store4(gk + FT_G, load4<V>(gk + FT_G) + omi * t);
+      if (SURF) {
+        sa += w * v;
+        store4(gk + FT_A, load4<V>(gk + FT_A) - omi * v);
       }
     }
+    for (; m < e; ++m) {  // ghost k: i only
+      const int k = jj[m];
+      const V v = gg[m] * (xi - make4<V>(xs[3 * k], xs[3 * k + 1], xs[3 * k + 2], 0.0)), t = v * (p[k] - pi);
+      const double w = om[k];
+      sg += w * t;
+      if (SURF) sa += w * v;
+    }
+    store4(gi + FT_G, sg);
+    if (SURF) store4(gi + FT_A, sa);
   }
-  zero_rows(ga, 6, zeroed, nl - 1);
-  for (int i = 0; i < nl; ++i) {
-    const double f = -2.0 * om[i];
-    double *gi = ga + 6 * static_cast<size_t>(i);
-    gi[3] *= f; gi[4] *= f; gi[5] *= f;
-  }
+  zero_rows<W>(ga, zeroed, nl - 1);
+  if (SURF)
+    for (int i = 0; i < nl; ++i) {
+      const double f = -2.0 * om[i];
+      double *gi = ga + NFT * static_cast<size_t>(i) + FT_A;
+      gi[0] *= f; gi[1] *= f; gi[2] *= f;
+    }
+}
+
+template <class V = V2x2>
+inline void half_force_terms(const HalfPairList &L, const double *xs, const double *om, const double *p,
+                             double *ga)
+{
+  half_force_sweep<V, true>(L, xs, om, p, ga);
+}
+
+template <class V = V2x2>
+inline void half_gradient(const HalfPairList &L, const double *xs, const double *om, const double *p, double *g4)
+{
+  half_force_sweep<V, false>(L, xs, om, p, g4);
 }
 
 // The fluid force as the transpose of the strain measure (keyword force adjoint): with

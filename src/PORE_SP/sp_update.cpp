@@ -172,9 +172,10 @@ void FullGeometry::strain(Update &u, const Frame &f, Comm &c)
   if (P.adjoint) u.lsx.resize(6 * static_cast<size_t>(u.nall));
   u.images_.clear();
   u.images_ready_ = P.adjoint;
+  u.asurf.resize(3 * static_cast<size_t>(nl));
   DivOut out{u.div.data(),  u.diag.data(), u.Lf.data(), u.lam.data(), u.shep.data(), u.mtr.data(),
              keep ? u.frozen_.Ls_.data() : (P.adjoint ? u.lsx.data() : nullptr),
-             keep ? u.frozen_.diagsum_.data() : nullptr};
+             keep ? u.frozen_.diagsum_.data() : nullptr, u.asurf.data()};
   // lam decides the correction floor, the surface weight and the stability count only:
   // above their thresholds a lower bound will do (min_eigenvalue)
   const double lam_exact = std::max(CORRECTION_FLOOR, std::max(P.surf_hi, WELL_CONDITIONED));
@@ -210,18 +211,14 @@ void FullGeometry::strain(Update &u, const Frame &f, Comm &c)
 void FullGeometry::force_terms(Update &u)
 {
   const int nl = u.nlocal;
-  u.ga.resize(6 * static_cast<size_t>(nl));
-  SP_SWEEP(u.P_.simd, half_force_terms, u.pairs, u.xs.data(), u.om.data(), u.u.data(), u.ga.data());
+  // G alone: the surface vectors came with the strain sweep of this geometry
+  u.ga.resize(4 * static_cast<size_t>(nl));
+  SP_SWEEP(u.P_.simd, half_gradient, u.pairs, u.xs.data(), u.om.data(), u.u.data(), u.ga.data());
   u.fint.resize(3 * static_cast<size_t>(nl));
-  u.asurf.resize(3 * static_cast<size_t>(nl));
   for (int i = 0; i < nl; ++i) {
-    const double *g = &u.ga[6 * static_cast<size_t>(i)];
     double LG[3];
-    sym_apply(&u.Lf[6 * static_cast<size_t>(i)], g, LG);
-    for (int d = 0; d < 3; ++d) {
-      u.fint[3 * i + d] = -u.omh[i] * LG[d];
-      u.asurf[3 * i + d] = g[3 + d];
-    }
+    sym_apply(&u.Lf[6 * static_cast<size_t>(i)], &u.ga[4 * static_cast<size_t>(i)], LG);
+    for (int d = 0; d < 3; ++d) u.fint[3 * i + d] = -u.omh[i] * LG[d];
   }
 }
 
@@ -688,7 +685,7 @@ void Update::calibrate(const Frame &f, Comm &c)
   // 0: solid volume in the balls, 1: their number, 2: sum tr M / dim, 3: deep grains
   double q[4] = {0.0, 0.0, 0.0, 0.0};
   const int dim = P_.dim;
-  std::vector<int> nb;
+  std::vector<int> nb, nbm;
   // grains within the support of a wall given to the fix see a truncated kernel there
   // too (the Laplacian has no images: a sealed wall is a no-flux face), so not deep
   const double R2 = kern_.support();
@@ -704,6 +701,15 @@ void Update::calibrate(const Frame &f, Comm &c)
     for (int m = pairs.first[i]; m < pairs.first[i + 1]; ++m) nb.push_back(pairs.j[m]);
     for (int m = rfirst[i]; m < rfirst[i + 1]; ++m) nb.push_back(rj[m]);
     const double *xi = &xs[3 * i];
+    // the grains that can be nearer a point than i: within 2 D of i (the point lies within
+    // D of i, so a nearer grain within 2 D; a margin against round-off)
+    nbm.clear();
+    for (int k : nb) {
+      const double *y = &xs[3 * k];
+      const double d2 = (y[0] - xi[0]) * (y[0] - xi[0]) + (y[1] - xi[1]) * (y[1] - xi[1]) + (y[2] - xi[2]) * (y[2] - xi[2]);
+      if (d2 < 4.0 * D * D * (1.0 + 1e-12)) nbm.push_back(k);
+    }
+    size_t hint = 0;  // the grain that last took a point from i: likely the next one's too
     double yi[3];  // x_i in grid coordinates
     for (int d = 0; d < 3; ++d) yi[d] = Q[0][d] * xi[0] + Q[1][d] * xi[1] + Q[2][d] * xi[2];
     int lo[3], hi[3];
@@ -724,14 +730,22 @@ void Update::calibrate(const Frame &f, Comm &c)
           };
           const double di = dist2(i);
           if (di >= D * D) continue;
-          bool mine = true;
-          for (int k : nb) {
+          auto nearer = [&](int k) {
             const double dk = dist2(k);
-            if (dk < di || (dk == di && f.tag[k] < f.tag[i])) { mine = false; break; }
-          }
+            return dk < di || (dk == di && f.tag[k] < f.tag[i]);
+          };
+          bool mine = !(hint < nbm.size() && nearer(nbm[hint]));
+          for (size_t m = 0; m < nbm.size() && mine; ++m)
+            if (nearer(nbm[m])) { mine = false; hint = m; }
           if (!mine) continue;
           double solid = sphere_in_ball(std::sqrt(di), R, f.radius[i], dim);
-          for (int k : nb) solid += sphere_in_ball(std::sqrt(dist2(k)), R, f.radius[k], dim);
+          // a grain beyond R + r of the point adds exactly 0: skipped without its root
+          // (the test has a margin, so no grain whose lens the root would see is skipped)
+          for (int k : nb) {
+            const double dk = dist2(k), ra = R + f.radius[k];
+            if (dk >= ra * ra * (1.0 + 1e-12)) continue;
+            solid += sphere_in_ball(std::sqrt(dk), R, f.radius[k], dim);
+          }
           q[0] += solid;
           q[1] += 1.0;
         }

@@ -274,7 +274,7 @@ class Update {
   std::vector<double> acc;       // sweep scratch
   std::vector<double> u;         // working pressure p - rho_f g.x, owned + ghost (forwarded)
   std::vector<double> fint, asurf;  // interior force, surface vectors (3 per owned)
-  std::vector<double> ga;        // force sweep scratch (6 per owned)
+  std::vector<double> ga;        // force sweep scratch (G, 4 per owned)
   std::vector<double> lsx, qw;   // force adjoint: strain correction (6) and weights, owned + ghost
   std::vector<ImageVec> images_; // force adjoint: the strain sweep's wall images of the owned rows
   bool images_ready_ = false;    // images_ are this geometry's (set by the strain sweep)

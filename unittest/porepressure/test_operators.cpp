@@ -515,7 +515,7 @@ void check_half_against_reference(int dim, int nside, int nghost, KernelType kt)
     for (int d = 0; d < 3; ++d) u[3 * i + d] = 1e-6 * std::sin(2e3 * lat.x[i][d] + d);
   }
   const Plane pl[1] = {{0, -0.4e-3, 2e-7}};
-  std::vector<double> acc(NDIV * nl), div(nl), diag(nl), lap(nl), ga(6 * nl);
+  std::vector<double> acc(NDIV * nl), div(nl), diag(nl), lap(nl), ga(NFT * nl);
   DIV_SWEEP(H, xs.data(), om.data(), u.data(), dim, pl, 1, k, kap.data(), ss.data(), acc.data(),
                        div.data(), diag.data());
   half_apply(H, om.data(), p.data(), ss.data(), lap.data());
@@ -534,8 +534,8 @@ void check_half_against_reference(int dim, int nside, int nghost, KernelType kt)
     double G[3], a[3];
     force_terms(F, i, lat.x, Field(om.data()), Field(p.data()), G, a);
     for (int d = 0; d < dim; ++d) {
-      EXPECT_NEAR(ga[6 * i + d], G[d], 1e-11 * (std::fabs(G[d]) + 1e-3 * 3e7)) << i;
-      EXPECT_NEAR(ga[6 * i + 3 + d], a[d], 1e-12 * (std::fabs(a[d]) + 1e-6)) << i;
+      EXPECT_NEAR(ga[NFT * i + FT_G + d], G[d], 1e-11 * (std::fabs(G[d]) + 1e-3 * 3e7)) << i;
+      EXPECT_NEAR(ga[NFT * i + FT_A + d], a[d], 1e-12 * (std::fabs(a[d]) + 1e-6)) << i;
     }
   }
   // drained wall on the x = -0.4 mm plane: the half-list images give each owned row the
@@ -642,7 +642,7 @@ void check_frozen_matches_full(int dim, int nside, int nghost)
     p[i] = 1e5 + 3e7 * f.lat.x[i][0] - 1e7 * f.lat.x[i][1] + 5e3 * std::sin(4e3 * f.lat.x[i][0]);
     for (int q = 0; q < dim; ++q) u[3 * i + q] = 1e-6 * std::sin(2e3 * f.lat.x[i][q] + q);
   }
-  std::vector<double> div(f.nl), diag(f.nl), acc(NDIV * f.nl), ga(6 * f.nl), D, Df, dA, dAf;
+  std::vector<double> div(f.nl), diag(f.nl), acc(NDIV * f.nl), ga(NFT * f.nl), D, Df, dA, dAf;
   DIV_SWEEP(f.H, f.xs.data(), f.om.data(), u.data(), dim, pl, 2, f.k, NULL, f.ss.data(), acc.data(),
                        div.data(), diag.data());
   half_force_terms(f.H, f.xs.data(), f.om.data(), p.data(), ga.data());
@@ -658,14 +658,14 @@ void check_frozen_matches_full(int dim, int nside, int nghost)
   double dmax = 0.0, fmax = 0.0;
   for (int i = 0; i < f.nl; ++i) {
     dmax = std::max(dmax, std::fabs(div[i]));
-    for (int q = 0; q < dim; ++q) fmax = std::max(fmax, std::fabs(f.om[i] * ga[6 * i + q]));
+    for (int q = 0; q < dim; ++q) fmax = std::max(fmax, std::fabs(f.om[i] * ga[NFT * i + FT_G + q]));
   }
   for (int i = 0; i < f.nl; ++i) {
     EXPECT_NEAR(D[i], div[i], 1e-12 * 1e-3) << i;
     EXPECT_NEAR(Df[i], div[i], 1e-6 * dmax) << i;  // float store: its rounding only
     EXPECT_NEAR(f.diagsum[i] / f.ss[i], diag[i], 1e-13 * std::fabs(diag[i])) << i;
     for (int q = 0; q < dim; ++q) {
-      const double F = -f.om[i] * ga[6 * i + q];
+      const double F = -f.om[i] * ga[NFT * i + FT_G + q];
       EXPECT_NEAR(fi[3 * i + q], F, 1e-11 * (std::fabs(F) + 3e4 * f.om[i])) << i;
       EXPECT_NEAR(fif[3 * i + q], F, 1e-6 * fmax) << i;
       EXPECT_EQ(dA[3 * i + q], 0.0) << i;
@@ -699,8 +699,8 @@ TEST(Frozen, LinearExactForAffineBlindToRigidMotion)
   std::vector<char> floored(f.nl);
   int nfl = 0;
   for (int i = 0; i < f.nl; ++i) {
-    const double *a = &f.acc[NDIV * static_cast<size_t>(i)];
-    const double M[3][3] = {{a[0], a[1], a[2]}, {a[1], a[3], a[4]}, {a[2], a[4], a[5]}};
+    double M[3][3];
+    acc_moment(&f.acc[NDIV * static_cast<size_t>(i)], M);
     floored[i] = min_eigenvalue(M, 3) < CORRECTION_FLOOR;
     nfl += floored[i];
   }
@@ -764,10 +764,10 @@ TEST(Frozen, SurfaceVectorsFirstOrder)
     half_geometry(f.H, f.xs.data(), f.k, eta2_factor() * f.k.h * f.k.h, 1.0, f.lat.vol.data(), f.S.data(), &f.pw);
     f.pair_data();  // (the strain coefficients keep the first kernel's L: not used here)
     const int n = f.nall;
-    std::vector<double> p(n, 1e5), ga0(6 * n), aref(3 * n), ga1(6 * n), gl(6 * n);
+    std::vector<double> p(n, 1e5), ga0(NFT * n), aref(3 * n), ga1(NFT * n), gl(NFT * n);
     half_force_terms(f.H, f.xs.data(), f.om.data(), p.data(), ga0.data());
     for (int i = 0; i < n; ++i)
-      for (int q = 0; q < 3; ++q) aref[3 * i + q] = ga0[6 * i + 3 + q];
+      for (int q = 0; q < 3; ++q) aref[3 * i + q] = ga0[NFT * i + FT_A + q];
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> un(-1.0, 1.0);
     std::vector<double> dir(3 * n);
@@ -794,11 +794,11 @@ TEST(Frozen, SurfaceVectorsFirstOrder)
       double ferr = 0.0, amax = 0.0;
       for (int i = 0; i < n; ++i)
         for (int q = 0; q < 3; ++q) {
-          gl[6 * i + 3 + q] = aref[3 * i + q] + dA[3 * i + q];
+          gl[NFT * i + FT_A + q] = aref[3 * i + q] + dA[3 * i + q];
           ferr = std::max(ferr, std::fabs(dAf[3 * i + q] - dA[3 * i + q]));
           amax = std::max(amax, std::fabs(dA[3 * i + q]));
-          err[t] = std::max(err[t], std::fabs(gl[6 * i + 3 + q] - ga1[6 * i + 3 + q]));
-          frozen[t] = std::max(frozen[t], std::fabs(aref[3 * i + q] - ga1[6 * i + 3 + q]));
+          err[t] = std::max(err[t], std::fabs(gl[NFT * i + FT_A + q] - ga1[NFT * i + FT_A + q]));
+          frozen[t] = std::max(frozen[t], std::fabs(aref[3 * i + q] - ga1[NFT * i + FT_A + q]));
         }
       EXPECT_LT(ferr, 1e-6 * amax);  // the fix's float store: its rounding only
     }
@@ -906,7 +906,7 @@ TEST(Simd, TwinsMatchBaseline)
   EXPECT_LT(max_rel(L2, L1), 1e-12);
   EXPECT_LT(max_rel(s2, s1), 1e-13);
   // diffusion apply, force terms
-  std::vector<double> a1(nl), a2(nl), f1(6 * nl), f2(6 * nl);
+  std::vector<double> a1(nl), a2(nl), f1(NFT * nl), f2(NFT * nl);
   half_apply(f.H, f.om.data(), p.data(), f.ss.data(), a1.data());
   half_apply_avx2(f.H, f.om.data(), p.data(), f.ss.data(), a2.data());
   EXPECT_LT(max_rel(a2, a1), 1e-12);
