@@ -685,7 +685,7 @@ void Update::calibrate(const Frame &f, Comm &c)
   // 0: solid volume in the balls, 1: their number, 2: sum tr M / dim, 3: deep grains
   double q[4] = {0.0, 0.0, 0.0, 0.0};
   const int dim = P_.dim;
-  std::vector<int> nb, nbm;
+  std::vector<int> nb;
   // grains within the support of a wall given to the fix see a truncated kernel there
   // too (the Laplacian has no images: a sealed wall is a no-flux face), so not deep
   const double R2 = kern_.support();
@@ -701,15 +701,6 @@ void Update::calibrate(const Frame &f, Comm &c)
     for (int m = pairs.first[i]; m < pairs.first[i + 1]; ++m) nb.push_back(pairs.j[m]);
     for (int m = rfirst[i]; m < rfirst[i + 1]; ++m) nb.push_back(rj[m]);
     const double *xi = &xs[3 * i];
-    // the grains that can be nearer a point than i: within 2 D of i (the point lies within
-    // D of i, so a nearer grain within 2 D; a margin against round-off)
-    nbm.clear();
-    for (int k : nb) {
-      const double *y = &xs[3 * k];
-      const double d2 = (y[0] - xi[0]) * (y[0] - xi[0]) + (y[1] - xi[1]) * (y[1] - xi[1]) + (y[2] - xi[2]) * (y[2] - xi[2]);
-      if (d2 < 4.0 * D * D * (1.0 + 1e-12)) nbm.push_back(k);
-    }
-    size_t hint = 0;  // the grain that last took a point from i: likely the next one's too
     double yi[3];  // x_i in grid coordinates
     for (int d = 0; d < 3; ++d) yi[d] = Q[0][d] * xi[0] + Q[1][d] * xi[1] + Q[2][d] * xi[2];
     int lo[3], hi[3];
@@ -730,13 +721,11 @@ void Update::calibrate(const Frame &f, Comm &c)
           };
           const double di = dist2(i);
           if (di >= D * D) continue;
-          auto nearer = [&](int k) {
+          bool mine = true;
+          for (int k : nb) {
             const double dk = dist2(k);
-            return dk < di || (dk == di && f.tag[k] < f.tag[i]);
-          };
-          bool mine = !(hint < nbm.size() && nearer(nbm[hint]));
-          for (size_t m = 0; m < nbm.size() && mine; ++m)
-            if (nearer(nbm[m])) { mine = false; hint = m; }
+            if (dk < di || (dk == di && f.tag[k] < f.tag[i])) { mine = false; break; }
+          }
           if (!mine) continue;
           double solid = sphere_in_ball(std::sqrt(di), R, f.radius[i], dim);
           // a grain beyond R + r of the point adds exactly 0: skipped without its root
