@@ -23,17 +23,38 @@
 namespace PoreSP {
 
 
+// Where the callers need lambda_min of M exactly (LamNeed): below `above`, and outside
+// the band [flat_lo, flat_hi] inside which no caller tells values apart (psi is 1 there
+// and the correction floor lies below it). Elsewhere min_eigenvalue returns a stand-in
+// on the same side of every threshold, without the trigonometry. Defaults: exact always.
+struct LamNeed {
+  double above = std::numeric_limits<double>::infinity();
+  double flat_lo = 0.0, flat_hi = 0.0;
+};
+
+// lambda_min(M) > t exactly where M - t I is positive definite (Sylvester: its leading
+// minors), leading dim x dim block
+inline bool eigen_above(const double M[3][3], int dim, double t)
+{
+  const double e0 = M[0][0] - t, e1 = M[1][1] - t;
+  const double m2 = e0 * e1 - M[0][1] * M[0][1];
+  if (!(e0 > 0.0 && m2 > 0.0)) return false;
+  if (dim == 2) return true;
+  const double e2 = M[2][2] - t;
+  return e0 * (e1 * e2 - M[1][2] * M[1][2]) - M[0][1] * (M[0][1] * e2 - M[1][2] * M[0][2]) +
+             M[0][2] * (M[0][1] * M[1][2] - e1 * M[0][2]) > 0.0;
+}
+
 // Smallest eigenvalue of the symmetric moment matrix M (its leading dim x dim block).
 // M is the identity in the interior of any pack (the kernel's second moment), and one
 // eigenvalue drops towards 1/2 across a flat free surface, where half the kernel is
 // missing: the free-surface test of Marrone et al. (2010, J. Comput. Phys. 229:3652),
 // who use the smallest eigenvalue of the same renormalisation matrix. Closed form for
-// a symmetric 3 x 3 (trigonometric solution of the characteristic cubic).
-// With above: where the cheap lower bound q - sqrt(2 p2 / 3) (the eigenvalues' deviations
-// from their mean q sum to zero) exceeds it, that bound, without the trigonometry: the
-// sweeps' callers only ask whether lambda_min passes their thresholds there.
-inline double min_eigenvalue(const double M[3][3], int dim,
-                             double above = std::numeric_limits<double>::infinity())
+// a symmetric 3 x 3 (trigonometric solution of the characteristic cubic), where need
+// asks for it: above need.above a lower bound above it (q - sqrt(2 p2 / 3), the
+// eigenvalues' deviations from their mean q summing to zero, else the next double
+// above it), in need's band its upper end.
+inline double min_eigenvalue(const double M[3][3], int dim, const LamNeed &need = LamNeed())
 {
   if (dim == 2) {
     const double m = 0.5 * (M[0][0] + M[1][1]), d = 0.5 * (M[0][0] - M[1][1]);
@@ -44,8 +65,14 @@ inline double min_eigenvalue(const double M[3][3], int dim,
   const double a = M[0][0] - q, b = M[1][1] - q, c = M[2][2] - q;
   const double p2 = a * a + b * b + c * c + 2.0 * p1;
   if (p2 <= 1e-30 * q * q) return q;  // a multiple of the identity
-  const double bound = q - std::sqrt(2.0 * p2 / 3.0);
-  if (bound > above) return bound;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (need.above < inf) {
+    const double bound = q - std::sqrt(2.0 * p2 / 3.0);
+    if (bound > need.above) return bound;
+    if (eigen_above(M, 3, need.above)) return std::nextafter(need.above, inf);
+  }
+  if (need.flat_hi > need.flat_lo && eigen_above(M, 3, need.flat_lo) && !eigen_above(M, 3, need.flat_hi))
+    return need.flat_hi;
   const double p = std::sqrt(p2 / 6.0);
   // det((M - q I) / p) / 2, clamped into [-1, 1] against round-off
   const double detB = (a * (b * c - M[1][2] * M[1][2]) - M[0][1] * (M[0][1] * c - M[1][2] * M[0][2]) +
@@ -519,7 +546,7 @@ template <class V = V2x2>
 inline void half_divergence_diag(HalfPairList &L, const double *xs, const double *om, const double *u,
                                  int dim, const Plane *planes, int nplanes, const Kernel &kern,
                                  const double *kappa, const double *Ss, double *acc, const DivOut &out,
-                                 double lam_exact = std::numeric_limits<double>::infinity(),
+                                 const LamNeed &lam_need = LamNeed(),
                                  std::vector<ImageVec> *images = nullptr)
 {
   const int nl = L.nlocal;
@@ -539,7 +566,7 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
     double M[3][3];
     acc_moment(a, M);
     double Lc[3][3];
-    const double lm = min_eigenvalue(M, dim, lam_exact);
+    const double lm = min_eigenvalue(M, dim, lam_need);
     invert_moment(M, dim, lm, Lc);
     if (nplanes == 0) out.lam[i] = lm;  // the same M in the second pass
     store_sym(Lc, out.Lf + 6 * static_cast<size_t>(i));
@@ -571,7 +598,7 @@ inline void half_divergence_diag(HalfPairList &L, const double *xs, const double
     const double *a = acc + NDIV * static_cast<size_t>(i);
     double M[3][3], Lc[3][3], Ls[6];
     acc_moment(a, M);
-    out.lam[i] = min_eigenvalue(M, dim, lam_exact);
+    out.lam[i] = min_eigenvalue(M, dim, lam_need);
     invert_moment(M, dim, out.lam[i], Lc);
     store_sym(Lc, Ls);
     strain_row(a, Ls, dim, out, i);

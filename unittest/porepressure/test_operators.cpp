@@ -946,3 +946,65 @@ TEST(Simd, TwinsMatchBaseline)
               max_rel(S2, S1), max_rel(d2, d1), max_rel(g2, g1), max_rel(a2, a1), max_rel(f2, f1), max_rel(D2, D1),
               max_rel(A2, A1), max_rel(F2, F1));
 }
+
+// min_eigenvalue's stand-ins (LamNeed): on random symmetric matrices of known spectrum,
+// with the smallest eigenvalue on both sides of, and within 1e-9 of, each threshold, the
+// stand-in lies on the same side of every threshold as the exact value, above `above`
+// stays a lower bound, and outside the flat band it is the exact value.
+TEST(Eigen, StandInsKeepEveryThresholdDecision)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  LamNeed need;
+  need.above = 0.75;
+  need.flat_lo = 0.3;
+  need.flat_hi = 0.55;
+  const double marks[] = {0.3, 0.55, 0.75};
+  int n_flat = 0, n_above = 0, n_exact = 0;
+  for (int t = 0; t < 20000; ++t) {
+    double lmin = 1.3 * u01(rng);
+    if (t % 4 == 0) lmin = marks[t % 3] + (u01(rng) - 0.5) * 2e-9;  // near a threshold
+    const double lam[3] = {lmin, lmin + 0.8 * u01(rng), lmin + 0.8 * u01(rng)};
+    // a random rotation (QR of a Gaussian matrix by Gram-Schmidt)
+    std::normal_distribution<double> g(0.0, 1.0);
+    double Q[3][3];
+    for (int c = 0; c < 3; ++c) {
+      for (int r = 0; r < 3; ++r) Q[r][c] = g(rng);
+      for (int k = 0; k < c; ++k) {
+        double d = 0.0;
+        for (int r = 0; r < 3; ++r) d += Q[r][c] * Q[r][k];
+        for (int r = 0; r < 3; ++r) Q[r][c] -= d * Q[r][k];
+      }
+      double nn = 0.0;
+      for (int r = 0; r < 3; ++r) nn += Q[r][c] * Q[r][c];
+      for (int r = 0; r < 3; ++r) Q[r][c] /= std::sqrt(nn);
+    }
+    double M[3][3];
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        M[a][b] = 0.0;
+        for (int k = 0; k < 3; ++k) M[a][b] += Q[a][k] * lam[k] * Q[b][k];
+      }
+    const double exact = min_eigenvalue(M, 3), s = min_eigenvalue(M, 3, need);
+    ASSERT_NEAR(exact, lmin, 1e-12);
+    // decisions within round-off of a threshold may go either way
+    bool near = false;
+    for (double m : marks) near = near || std::fabs(exact - m) < 1e-12;
+    if (near) continue;
+    for (double m : marks) ASSERT_EQ(s > m, exact > m) << "lambda " << exact << " threshold " << m;
+    ASSERT_EQ(s < 0.3, exact < 0.3);
+    if (exact > need.above) {
+      ASSERT_LE(s, exact + 1e-12);
+      ++n_above;
+    } else if (exact > need.flat_lo && exact < need.flat_hi) {
+      ASSERT_EQ(s, need.flat_hi);
+      ++n_flat;
+    } else {
+      ASSERT_NEAR(s, exact, 1e-12);
+      ++n_exact;
+    }
+  }
+  EXPECT_GT(n_flat, 1000);
+  EXPECT_GT(n_above, 1000);
+  EXPECT_GT(n_exact, 1000);
+}
