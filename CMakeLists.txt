@@ -12,7 +12,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 # -O3 (measured: the fix's pair sweeps 25-30% faster than at -O2, bench/porepressure/
-# sweeps.sh), without -ffast-math on purpose: NaN checks in the fix must keep their
+# RESULTS.md, notes), without -ffast-math on purpose: NaN checks in the fix must keep their
 # meaning and sums their order.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # The 4-wide sweeps' AVX2 instances (sp_vec4.h) are inlined into their twins, never

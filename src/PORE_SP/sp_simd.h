@@ -1,8 +1,8 @@
 // sp_simd.h - the fix's pair sweeps compiled a second time for x86-64 CPUs with AVX2
 // and FMA, chosen at run time; host-independent.
 //
-// Why: the sweeps are bound by arithmetic (bench/porepressure/sweeps.sh: cold and warm
-// caches time the same), and the package is built for the baseline x86-64 that any
+// Why: the sweeps are bound by arithmetic (per-sweep timings with cold and warm caches
+// were the same: bench/porepressure/RESULTS.md, notes), and the package is built for the baseline x86-64 that any
 // Debian machine runs, which has neither 4-wide double vectors nor fused multiply-add.
 // Built with them (-march=x86-64-v3, measured side by side on the bench pack) the
 // sweeps of an update take 13-15% less time, the refresh sweeps up to 24% less. A
