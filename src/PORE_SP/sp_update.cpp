@@ -19,6 +19,7 @@ namespace {
 // compact legitimately (a grain crossing an open crack and hitting the other face).
 const double WELL_CONDITIONED = 0.75;
 const int CALIBRATE_EVERY = 40;
+const double PSI_FULL = 0.05;  // calibrate: the surface weight that makes a neighbour count in full
 
 double smoothstep(double lo, double hi, double x)
 {
@@ -634,8 +635,9 @@ static double sphere_in_ball(double d, double R, double a, int dim)
   return M_PI * t * t * (d * d + 2.0 * d * (R + a) - 3.0 * (R - a) * (R - a)) / (12.0 * d);
 }
 
-// Calibration of the kernel sums on the pack's own interior (at each full geometry), from
-// grains with no surface grain among their kernel neighbours ("deep"):
+// Calibration of the kernel sums on the pack's own interior (at the start of a run and
+// every CALIBRATE_EVERY full geometries), from the grains with no surface grain among
+// their kernel neighbours ("deep"; weighted, see wd below, so the sums are continuous):
 //  - the interior solid fraction phi, measured exactly: the solid volume inside balls of
 //    radius R (lens volumes) centred on the points of a fixed grid (spacing R, turned,
 //    anchored at the origin) that lie within D of a deep grain and are nearest to it
@@ -650,11 +652,11 @@ static double sphere_in_ball(double d, double R, double a, int dim)
 //    the disordered pack's diffusivity on scale (it reads 2-10% low uncorrected: M sees
 //    the same grain-centred bias as S). One global, symmetric factor: the fluid volume
 //    stays exactly conserved.
-// phi = 0 and mbar = 1 when no grain is deep (a thin body): the kernel sums stand.
+// phi = 0 and mbar = 1 when the deep weights sum to less than one grain (a thin body):
+// the kernel sums stand.
 void Update::calibrate(const Frame &f, Comm &c)
 {
   std::vector<double> ps(nall, 0.0);
-  std::vector<char> near(nlocal, 0);
   for (int i = 0; i < nlocal; ++i) ps[i] = f.active[i] ? psi[i] : 1.0;
   c.forward(ps.data(), 1);
   double rmax = 0.0;
@@ -672,38 +674,57 @@ void Update::calibrate(const Frame &f, Comm &c)
   const double c1 = std::cos(0.5), s1 = std::sin(0.5), c2 = (P_.dim == 3) ? std::cos(0.3) : 1.0,
                s2 = (P_.dim == 3) ? std::sin(0.3) : 0.0;
   const double Q[3][3] = {{c1, -s1 * c2, s1 * s2}, {s1, c1 * c2, -c1 * s2}, {0.0, s2, c2}};
+  // How deep each grain is, as a weight in [0, 1]: the product over itself and its kernel
+  // neighbours k of 1 - g_k s_ik, with g_k = min(1, psi_k / PSI_FULL) and s_ik = 1 out to
+  // 1.9 h, falling with W to 0 at 2h; the same ramp in the distance from each wall given
+  // to the fix (its grains see a truncated kernel too: the Laplacian has no images, a
+  // sealed wall is a no-flux face). So the grains of full weight are those the yes/no
+  // test of "no surface grain within 2h" took, and the weight moves continuously. Why:
+  // one grain's psi leaving 0 took its ~30 neighbours out at once. On the sealed
+  // triaxial rig's 1,000-grain prism phi jumped by up to 1.6% and mbar by 0.1% between
+  // two calibrations; weighted, by 0.6% and 0.02% (about 15 grains' worth of weight
+  // there: what is left is the estimator's own noise). A wider ramp (s = 1 only out to
+  // 1.5 h) took in near-surface grains and moved the free-cloud convention test from
+  // -2.0% to -3.8% (now -2.2%).
+  const double h = P_.h, R2 = kern_.support();
+  const double Wr = kern_.W(1.9 * h);
+  // a neighbour with psi above PSI_FULL excludes fully, as any psi > 0 did before
+  for (double &v : ps) v = std::min(1.0, v / PSI_FULL);
+  std::vector<double> wd(nlocal, 0.0);
+  for (int i = 0; i < nlocal; ++i) wd[i] = 1.0 - ps[i];
   // the full neighbourhood of each owned grain: its row, and the rows it appears in
   std::vector<int> rfirst(nlocal + 1, 0), rj;
   for (int i = 0; i < nlocal; ++i) {
-    if (ps[i] > 0.0) near[i] = 1;
     for (int m = pairs.first[i]; m < pairs.first[i + 1]; ++m) {
       const int k = pairs.j[m];
-      if (ps[k] > 0.0) near[i] = 1;
+      const double sik = std::min(1.0, pairs.w[m] / Wr);
+      wd[i] *= 1.0 - ps[k] * sik;
       if (m < pairs.mid[i]) {
-        if (ps[i] > 0.0) near[k] = 1;
+        wd[k] *= 1.0 - ps[i] * sik;
         rfirst[k + 1]++;
       }
     }
   }
+  for (int i = 0; i < nlocal; ++i)
+    for (const Plane &w : f.walls) {
+      const double t = (std::fabs(xs[3 * i + w.axis] - w.pos) - 1.9 * h) / (R2 - 1.9 * h);
+      wd[i] *= std::min(1.0, std::max(0.0, t));
+    }
   for (int i = 0; i < nlocal; ++i) rfirst[i + 1] += rfirst[i];
   rj.resize(rfirst[nlocal]);
   std::vector<int> fill(rfirst.begin(), rfirst.end() - 1);
   for (int i = 0; i < nlocal; ++i)
     for (int m = pairs.first[i]; m < pairs.mid[i]; ++m) rj[fill[pairs.j[m]]++] = i;
   // 0: solid volume in the balls, 1: their number, 2: sum tr M / dim, 3: deep grains
+  // (each sum weighted by wd)
   double q[4] = {0.0, 0.0, 0.0, 0.0};
   const int dim = P_.dim;
   std::vector<int> nb;
-  // grains within the support of a wall given to the fix see a truncated kernel there
-  // too (the Laplacian has no images: a sealed wall is a no-flux face), so not deep
-  const double R2 = kern_.support();
-  for (int i = 0; i < nlocal; ++i)
-    for (const Plane &w : f.walls)
-      if (std::fabs(xs[3 * i + w.axis] - w.pos) < R2) near[i] = 1;
   for (int i = 0; i < nlocal; ++i) {
-    if (!f.active[i] || near[i]) continue;
-    q[2] += mtr[i];
-    q[3] += 1.0;
+    const double wi = f.active[i] ? wd[i] : 0.0;
+    if (!(wi > 0.0)) continue;
+    q[2] += wi * mtr[i];
+    q[3] += wi;
     if (!(R > 0.25 * rmax)) continue;
     nb.clear();
     for (int m = pairs.first[i]; m < pairs.first[i + 1]; ++m) nb.push_back(pairs.j[m]);
@@ -743,14 +764,16 @@ void Update::calibrate(const Frame &f, Comm &c)
             if (dk >= ra * ra * (1.0 + 1e-12)) continue;
             solid += sphere_in_ball(std::sqrt(dk), R, f.radius[k], dim);
           }
-          q[0] += solid;
-          q[1] += 1.0;
+          q[0] += wi * solid;
+          q[1] += wi;
         }
   }
   c.sum(q, 4);
+  // a body too thin to hold one whole deep grain keeps the kernel sums
+  const bool deep = q[3] >= 1.0;
   const double vball = (dim == 3) ? 4.0 / 3.0 * M_PI * R * R * R : M_PI * R * R;
-  phi_int_ = (q[1] > 0.0) ? q[0] / (q[1] * vball) : 0.0;
-  mbar_ = (q[3] > 0.0 && q[2] > 0.0) ? q[2] / q[3] : 1.0;
+  phi_int_ = (deep && q[1] > 0.0) ? q[0] / (q[1] * vball) : 0.0;
+  mbar_ = (deep && q[2] > 0.0) ? q[2] / q[3] : 1.0;
 }
 
 // Traction normalisation and the body's volume. The detected surface's vectors a_i

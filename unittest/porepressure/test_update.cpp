@@ -4,6 +4,7 @@
 // pack, and a DEM pack compressed by walls in LIGGGHTS: data/box_pack.txt) and lattices.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -469,4 +470,46 @@ TEST(Update, KozenyCarmanCompactedPack)
     EXPECT_NEAR(ratio, 1.0, 0.02) << e;
   }
   EXPECT_DOUBLE_EQ(kozeny_carman(1e-20, 0.2, 0.9, 1e-18), 1e-18);  // the cap
+}
+
+// The calibration follows the grains' positions without jumps: a random pack with free
+// faces on all sides, deformed smoothly in 60 small steps (a shear wave of amplitude
+// 0.03 d moving through it). The Laplacian scale, a sum over the deep grains, has no step
+// far beyond its typical one: with the yes/no deep-grain test it had (largest step 220x
+// the median, 6e-5, where one grain's surface weight left 0). The solid fraction is also
+// sampled on a grid fixed in space, whose points change owner as grains move: its steps
+// stay small (1.2e-4 largest, 2e-4 with the yes/no test) but not uniform.
+TEST(Update, CalibrationContinuous)
+{
+  const TestPack base = cached_random_pack(3000, 7);
+  const double d = base.mean_diameter(), A = 0.03 * d, lam = 12.0 * d;
+  std::vector<double> phi, mb;
+  for (int k = 0; k <= 60; ++k) {
+    TestPack p = base;
+    const double ph = 2.0 * M_PI * k / 60.0 * 0.25;
+    for (int i = 0; i < p.n(); ++i) {
+      const double *x0 = &base.x[3 * i];
+      p.x[3 * i] = x0[0] + A * std::sin(2.0 * M_PI * x0[2] / lam + ph);
+      p.x[3 * i + 1] = x0[1] + A * std::sin(2.0 * M_PI * x0[0] / lam + 1.3 * ph);
+    }
+    Params P = params(p, 1.2);
+    Update up(P);
+    Frame f = p.frame(2.0 * P.h);
+    ASSERT_EQ(up.prepare(f, p.rows.data(), p.comm).code, Status::OK);
+    phi.push_back(up.interior_solid_fraction());
+    mb.push_back(up.laplacian_scale());
+  }
+  auto check = [](const std::vector<double> &v, const char *name, double ratio) {
+    std::vector<double> dv;
+    for (size_t k = 1; k < v.size(); ++k) dv.push_back(std::fabs(v[k] - v[k - 1]) / v[k]);
+    std::vector<double> s(dv);
+    std::sort(s.begin(), s.end());
+    const double med = s[s.size() / 2], mx = s.back();
+    std::printf("%s: %.6f ... %.6f, step median %.2e, largest %.2e\n", name, v.front(), v.back(), med, mx);
+    EXPECT_GT(v.front(), 0.0) << name;
+    EXPECT_LT(mx, ratio * med) << name;
+    EXPECT_LT(mx, 5e-4) << name;
+  };
+  check(phi, "phi", 1e30);
+  check(mb, "mbar", 8.0);
 }
