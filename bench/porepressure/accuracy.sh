@@ -7,9 +7,6 @@
 # bench/porepressure/ACCURACY.md (table) and bench/porepressure/accuracy_vs_cost.png (chart).
 # Usage: bench/porepressure/accuracy.sh   (env: HODS, EVERYS, GTOLS, NZ (50), LIGGGHTS, OUT,
 #        TABLE and CHART: where the table and chart go)
-# The stability sweep of doc/fix_sp_porepressure.md (Stability) is
-#   NZ=25 HODS=1.2 EVERYS="5 40 80 160" OUT=bench/out/stability \
-#   TABLE=bench/porepressure/STABILITY.md CHART=bench/out/stability/chart.png bench/porepressure/accuracy.sh
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 source "$HERE/../bench_env.sh"
