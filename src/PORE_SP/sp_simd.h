@@ -2,8 +2,9 @@
 // and FMA, chosen at run time; host-independent.
 //
 // Why: the sweeps are bound by arithmetic (per-sweep timings with cold and warm caches
-// were the same: bench/porepressure/RESULTS.md, notes), and the package is built for the baseline x86-64 that any
-// Debian machine runs, which has neither 4-wide double vectors nor fused multiply-add.
+// were the same: bench/porepressure/RESULTS.md, notes), and the package is built for the
+// baseline x86-64 that any Debian machine runs, which has neither 4-wide double vectors
+// nor fused multiply-add.
 // Built with them (-march=x86-64-v3, measured side by side on the bench pack) the
 // sweeps of an update take 13-15% less time, the refresh sweeps up to 24% less. A
 // -march flag for the whole package would make the binary fail on older CPUs, so each

@@ -33,13 +33,12 @@ struct LamNeed {
 };
 
 // lambda_min(M) > t exactly where M - t I is positive definite (Sylvester: its leading
-// minors), leading dim x dim block
-inline bool eigen_above(const double M[3][3], int dim, double t)
+// minors); M symmetric 3 x 3
+inline bool eigen_above(const double M[3][3], double t)
 {
   const double e0 = M[0][0] - t, e1 = M[1][1] - t;
   const double m2 = e0 * e1 - M[0][1] * M[0][1];
   if (!(e0 > 0.0 && m2 > 0.0)) return false;
-  if (dim == 2) return true;
   const double e2 = M[2][2] - t;
   return e0 * (e1 * e2 - M[1][2] * M[1][2]) - M[0][1] * (M[0][1] * e2 - M[1][2] * M[0][2]) +
              M[0][2] * (M[0][1] * M[1][2] - e1 * M[0][2]) > 0.0;
@@ -69,9 +68,9 @@ inline double min_eigenvalue(const double M[3][3], int dim, const LamNeed &need 
   if (need.above < inf) {
     const double bound = q - std::sqrt(2.0 * p2 / 3.0);
     if (bound > need.above) return bound;
-    if (eigen_above(M, 3, need.above)) return std::nextafter(need.above, inf);
+    if (eigen_above(M, need.above)) return std::nextafter(need.above, inf);
   }
-  if (need.flat_hi > need.flat_lo && eigen_above(M, 3, need.flat_lo) && !eigen_above(M, 3, need.flat_hi))
+  if (need.flat_hi > need.flat_lo && eigen_above(M, need.flat_lo) && !eigen_above(M, need.flat_hi))
     return need.flat_hi;
   const double p = std::sqrt(p2 / 6.0);
   // det((M - q I) / p) / 2, clamped into [-1, 1] against round-off

@@ -19,7 +19,7 @@ namespace {
 // compact legitimately (a grain crossing an open crack and hitting the other face).
 const double WELL_CONDITIONED = 0.75;
 const int CALIBRATE_EVERY = 40;
-const double PSI_FULL = 0.05;  // calibrate: the surface weight that makes a neighbour count in full
+const double PSI_FULL = 0.05;  // calibrate: the psi at which a neighbour excludes in full
 
 double smoothstep(double lo, double hi, double x)
 {
@@ -199,8 +199,7 @@ void FullGeometry::strain(Update &u, const Frame &f, Comm &c)
   // of a run and every CALIBRATE_EVERY full geometries (at every geometry it would cost
   // about as much as the strain sweep); counted from the run's start, so a restarted run
   // repeats it. Measured on the sealed dilatancy rig to past its peak: phi changes by a
-  // median 1.5e-6 (99%: 8e-5) relative over 30 geometries, against the 1% its estimator
-  // flickers by when one grain of a small sample enters or leaves the deep set.
+  // median 1.5e-6 (99%: 8e-5) relative over 30 geometries.
   if (u.since_calibration_ == 0 || u.since_calibration_ >= CALIBRATE_EVERY) {
     u.calibrate(f, c);
     u.since_calibration_ = 0;
@@ -656,9 +655,10 @@ static double sphere_in_ball(double d, double R, double a, int dim)
 // the kernel sums stand.
 void Update::calibrate(const Frame &f, Comm &c)
 {
-  std::vector<double> ps(nall, 0.0);
-  for (int i = 0; i < nlocal; ++i) ps[i] = f.active[i] ? psi[i] : 1.0;
-  c.forward(ps.data(), 1);
+  // surface weight g of owned and ghosts (a grain outside the group counts as surface)
+  std::vector<double> gs(nall, 0.0);
+  for (int i = 0; i < nlocal; ++i) gs[i] = f.active[i] ? std::min(1.0, psi[i] / PSI_FULL) : 1.0;
+  c.forward(gs.data(), 1);
   double rmax = 0.0;
   for (int i = 0; i < nlocal; ++i)
     if (f.active[i]) rmax = std::max(rmax, f.radius[i]);
@@ -675,39 +675,31 @@ void Update::calibrate(const Frame &f, Comm &c)
                s2 = (P_.dim == 3) ? std::sin(0.3) : 0.0;
   const double Q[3][3] = {{c1, -s1 * c2, s1 * s2}, {s1, c1 * c2, -c1 * s2}, {0.0, s2, c2}};
   // How deep each grain is, as a weight in [0, 1]: the product over itself and its kernel
-  // neighbours k of 1 - g_k s_ik, with g_k = min(1, psi_k / PSI_FULL) and s_ik = 1 out to
-  // 1.9 h, falling with W to 0 at 2h; the same ramp in the distance from each wall given
-  // to the fix (its grains see a truncated kernel too: the Laplacian has no images, a
-  // sealed wall is a no-flux face). So the grains of full weight are those the yes/no
-  // test of "no surface grain within 2h" took, and the weight moves continuously. Why:
-  // one grain's psi leaving 0 took its ~30 neighbours out at once. On the sealed
-  // triaxial rig's 1,000-grain prism phi jumped by up to 1.6% and mbar by 0.1% between
-  // two calibrations; weighted, by 0.6% and 0.02% (about 15 grains' worth of weight
-  // there: what is left is the estimator's own noise). A wider ramp (s = 1 only out to
-  // 1.5 h) took in near-surface grains and moved the free-cloud convention test from
-  // -2.0% to -3.8% (now -2.2%).
-  const double h = P_.h, R2 = kern_.support();
-  const double Wr = kern_.W(1.9 * h);
-  // a neighbour with psi above PSI_FULL excludes fully, as any psi > 0 did before
-  for (double &v : ps) v = std::min(1.0, v / PSI_FULL);
+  // neighbours k of 1 - g_k s_ik (g_k = min(1, psi_k / PSI_FULL); s_ik = 1 out to 1.9 h,
+  // falling with W to 0 at 2h), and the same ramp in the distance from each wall given to
+  // the fix (the Laplacian has no images there). The grains of full weight are those with
+  // no surface grain within 2h, as before; continuous so that one grain's psi leaving 0
+  // does not take its ~30 neighbours out at once (phi jumped by 1.6% on a small prism).
+  const double h = P_.h, R2 = kern_.support(), r_full = 1.9 * h;
+  const double Wr = kern_.W(r_full);
   std::vector<double> wd(nlocal, 0.0);
-  for (int i = 0; i < nlocal; ++i) wd[i] = 1.0 - ps[i];
+  for (int i = 0; i < nlocal; ++i) wd[i] = 1.0 - gs[i];
   // the full neighbourhood of each owned grain: its row, and the rows it appears in
   std::vector<int> rfirst(nlocal + 1, 0), rj;
   for (int i = 0; i < nlocal; ++i) {
     for (int m = pairs.first[i]; m < pairs.first[i + 1]; ++m) {
       const int k = pairs.j[m];
       const double sik = std::min(1.0, pairs.w[m] / Wr);
-      wd[i] *= 1.0 - ps[k] * sik;
+      wd[i] *= 1.0 - gs[k] * sik;
       if (m < pairs.mid[i]) {
-        wd[k] *= 1.0 - ps[i] * sik;
+        wd[k] *= 1.0 - gs[i] * sik;
         rfirst[k + 1]++;
       }
     }
   }
   for (int i = 0; i < nlocal; ++i)
     for (const Plane &w : f.walls) {
-      const double t = (std::fabs(xs[3 * i + w.axis] - w.pos) - 1.9 * h) / (R2 - 1.9 * h);
+      const double t = (std::fabs(xs[3 * i + w.axis] - w.pos) - r_full) / (R2 - r_full);
       wd[i] *= std::min(1.0, std::max(0.0, t));
     }
   for (int i = 0; i < nlocal; ++i) rfirst[i + 1] += rfirst[i];
